@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(guidance VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "LOS path-following guidance for ships under current: simulation, criteria, tuning")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GUIDANCE_BUILD_TESTS "Build the unit and CLI tests" ON)
+option(GUIDANCE_BUILD_APPS "Build the command-line programs" ON)
+option(GUIDANCE_WITH_CERES "Build the Jet (autodiff) instantiation tests against Ceres" ON)
+option(GUIDANCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GUIDANCE_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
+
+if(GUIDANCE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GUIDANCE_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_subdirectory(libguidance)
+if(GUIDANCE_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(apps)
+endif()
+if(GUIDANCE_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  if(GUIDANCE_WITH_CERES)
+    find_package(Ceres REQUIRED)
+  endif()
+  add_subdirectory(tests)
+endif()
+
+# Installable package: find_package(guidance) gives guidance::guidance.
+install(EXPORT guidanceTargets NAMESPACE guidance:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidance)
+configure_package_config_file(cmake/guidanceConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/guidanceConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidance)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/guidanceConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/guidanceConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/guidanceConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidance)

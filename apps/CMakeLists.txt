@@ -1,0 +1,9 @@
+# Command-line programs: thin shells over the library.
+add_library(guidance_apps_common STATIC output_files.cpp gnuplot.cpp)
+target_link_libraries(guidance_apps_common PUBLIC guidance::guidance)
+target_include_directories(guidance_apps_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(sim-los sim_los_main.cpp)
+target_link_libraries(sim-los PRIVATE guidance_apps_common CLI11::CLI11)
+target_compile_options(sim-los PRIVATE -Wall -Wextra)
+install(TARGETS sim-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

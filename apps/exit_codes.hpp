@@ -1,0 +1,18 @@
+// Exit codes shared by every program (documented in README.md and in --help).
+// Usage errors (unknown flag, bad flag value) keep CLI11's own codes (100-114).
+#pragma once
+
+namespace guidance::apps {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;      // unexpected internal error
+inline constexpr int kExitBadConfig = 2;    // a config value or key is invalid (the message names it)
+inline constexpr int kExitBadInput = 3;     // an input file cannot be read or parsed
+inline constexpr int kExitOutputError = 4;  // an output file cannot be written
+inline constexpr int kExitInterrupted = 130;  // stopped by Ctrl-C (SIGINT)
+
+inline constexpr const char* kExitCodesHelp =
+    "Exit codes: 0 ok; 1 internal error; 2 invalid config value or key; 3 unreadable input file;\n"
+    "4 output file not writable; 100-114 command-line usage errors (CLI11); 130 interrupted.";
+
+}  // namespace guidance::apps

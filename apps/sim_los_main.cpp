@@ -1,0 +1,145 @@
+// sim-los: one closed-loop LOS simulation, for people and scripts.
+// A thin shell: config -> scenario -> simulate -> summary/CSV/plot.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "exit_codes.hpp"
+#include "gnuplot.hpp"
+#include "guidance/config.hpp"
+#include "guidance/json_io.hpp"
+#include "guidance/run_report.hpp"
+#include "guidance/simulate.hpp"
+#include "guidance/version.hpp"
+#include "output_files.hpp"
+
+namespace {
+
+using namespace guidance;
+using namespace guidance::apps;
+
+struct Flags {
+  std::string config;
+  std::string mode;
+  std::string law;
+  std::optional<double> K1, K2, lookahead_m, current_speed, current_dir_deg, horizon_s, dt_s;
+  std::string current_frame;
+  std::string csv, json, plot;
+  bool quiet = false;
+};
+
+Scenario resolve(const Flags& f) {
+  std::optional<Mode> mode;
+  if (!f.mode.empty()) mode = parse_mode(f.mode);  // CLI11 already checked the spelling
+  Scenario sc = f.config.empty() ? default_scenario(mode.value_or(Mode::coastal)) : load_scenario_file(f.config, mode);
+  if (!f.law.empty()) sc.los.law = f.law == "paper" ? LosLaw::paper : f.law == "lookahead" ? LosLaw::lookahead : LosLaw::ilos;
+  if (f.K1) sc.los.K1 = *f.K1;
+  if (f.K2) sc.los.K2 = *f.K2;
+  if (f.lookahead_m) sc.los.lookahead_m = *f.lookahead_m;
+  if (f.current_speed) sc.current.speed_mps = *f.current_speed;
+  if (f.current_dir_deg) sc.current.direction_deg = *f.current_dir_deg;
+  if (!f.current_frame.empty()) sc.current.frame = f.current_frame == "earth" ? CurrentFrame::earth : CurrentFrame::paper_eq7;
+  if (f.horizon_s) sc.simulation.horizon_s = *f.horizon_s;
+  if (f.dt_s) sc.simulation.dt_s = *f.dt_s;
+  validate(sc);
+  return sc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sim-los: simulate one ship following a straight-leg route under current with LOS guidance and a PD autopilot,\n"
+      "and score the run with the Koyama criterion (plus the corridor penalty in coastal mode).\n\n"
+      "With no options it runs the embedded coastal scenario (Mariner, 0.75 m/s current across a path running north,\n"
+      "the paper's gains K1 = 14, K2 = 54) and prints a JSON summary on stdout.\n\n"
+      "Examples:\n"
+      "  sim-los --mode coastal --csv run.csv --plot run.png\n"
+      "  sim-los --law lookahead --lookahead-m 241.5          # the 1.5*Lpp comparison law\n"
+      "  sim-los --mode ocean --K1 1 --K2 72 --json ocean.json\n"
+      "  sim-los --config configs/peer-benchmark.yaml --K1 1 --K2 50\n\n"
+      "Note: with the paper's law J depends on K1 and K2 only through Delta = K2*u/K1 (reported as lookahead_m).\n"};
+  app.footer(std::string("\n") + kExitCodesHelp);
+  Flags f;
+  app.add_option("--config", f.config, "scenario YAML; keys it leaves out come from the embedded defaults of its mode");
+  app.add_option("--mode", f.mode, "coastal (Koyama + corridor penalty) or ocean (Koyama only); overrides the file's mode")
+      ->check(CLI::IsMember({"coastal", "ocean"}));
+  app.add_option("--law", f.law, "guidance law: paper (K1, K2), lookahead (fixed Delta), ilos (integral LOS)")
+      ->check(CLI::IsMember({"paper", "lookahead", "ilos"}));
+  app.add_option("--K1", f.K1, "paper law: gain on the cross-track error (> 0) [guidance.K1]");
+  app.add_option("--K2", f.K2, "paper law: look-ahead time, L = K2*u (> 0) [s] [guidance.K2]");
+  app.add_option("--lookahead-m", f.lookahead_m, "look-ahead distance Delta for lookahead and ilos (> 0) [m] [guidance.lookahead_m]");
+  app.add_option("--current-speed", f.current_speed, "current speed Vc (0..20) [m/s] [current.speed_mps]");
+  app.add_option("--current-dir-deg", f.current_dir_deg,
+                 "direction the current flows toward, clockwise from north [deg]; 90 = across the default path to starboard");
+  app.add_option("--current-frame", f.current_frame, "earth (physical) or paper-eq7 (seed 001 eq. 7, for reproduction)")
+      ->check(CLI::IsMember({"earth", "paper-eq7"}));
+  app.add_option("--horizon-s", f.horizon_s, "simulated time T_H (>= dt, whole number of steps) [s]");
+  app.add_option("--dt-s", f.dt_s, "RK4 step; guidance and autopilot run once per step (0..10] [s]");
+  app.add_option("--csv", f.csv, "write the time series (t_s, x_m, y_m, psi_deg, r_degps, delta_deg, cross_track_m, ...)");
+  app.add_option("--json", f.json, "write the JSON summary to this file instead of stdout");
+  app.add_option("--plot", f.plot, "write a PNG (track, cross-track error, heading, rudder) with gnuplot");
+  app.add_flag("--quiet", f.quiet, "print nothing on stderr but errors");
+  app.set_version_flag("--version", std::string("sim-los ") + kVersion);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  try {
+    const Scenario sc = resolve(f);
+    for (const std::string* p : {&f.csv, &f.json, &f.plot})
+      if (!p->empty()) check_writable(*p);
+
+    Trace trace;
+    const bool want_trace = !f.csv.empty() || !f.plot.empty();
+    const RunResult<double> r = simulate(sc, want_trace ? &trace : nullptr);
+
+    nlohmann::json doc = run_summary(sc, r);
+    doc["tool"] = "sim-los";
+    doc["version"] = kVersion;
+    doc["config"] = to_json(sc);
+    if (!f.config.empty()) doc["config_file"] = f.config;
+
+    std::string csv_text;
+    if (want_trace) {
+      std::ostringstream os;
+      write_trace_csv(os, trace);
+      csv_text = os.str();
+    }
+    if (!f.csv.empty()) write_file_atomically(f.csv, csv_text);
+    if (!f.plot.empty()) {
+      const std::string title = std::string("sim-los ") + to_string(sc.mode) + ", law " + to_string(sc.los.law) +
+                                ", Delta " + std::to_string(lookahead_distance(sc.los, sc.ship.speed_mps)) + " m";
+      render_plot("plots/sim-los", csv_text, f.plot, {{"corridor", std::to_string(sc.criterion.penalty.corridor_m)}, {"title", "'" + title + "'"}});
+    }
+    if (!f.json.empty()) {
+      write_file_atomically(f.json, dump_json(doc));
+      if (!f.quiet)
+        std::cerr << "sim-los: J = " << r.cost.J << " (Koyama " << r.cost.J_koyama << " + penalty " << r.cost.penalty
+                  << "), Delta = " << doc["lookahead_m"].get<double>() << " m, final Pe = " << r.metrics.final_cross_track_m
+                  << " m, max |Pe| = " << r.metrics.max_abs_cross_track_m << " m\n";
+    } else {
+      std::cout << dump_json(doc);
+    }
+    if (!f.quiet)
+      for (const auto& n : doc["notes"]) std::cerr << "sim-los: note: " << n.get<std::string>() << "\n";
+    return kExitOk;
+  } catch (const ConfigError& e) {
+    std::cerr << "sim-los: error: " << e.what() << "\n";
+    return kExitBadConfig;
+  } catch (const InputError& e) {
+    std::cerr << "sim-los: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "sim-los: error: " << e.what() << "\n";
+    return kExitOutputError;
+  } catch (const std::exception& e) {
+    std::cerr << "sim-los: internal error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

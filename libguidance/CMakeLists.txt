@@ -1,0 +1,43 @@
+# The library: models, guidance laws, autopilot, criteria, simulation, config.
+set(GUIDANCE_EMBEDDED_FILES
+  coastal=${PROJECT_SOURCE_DIR}/configs/coastal.yaml
+  ocean=${PROJECT_SOURCE_DIR}/configs/ocean.yaml
+  peer-benchmark=${PROJECT_SOURCE_DIR}/configs/peer-benchmark.yaml
+  ships/mariner=${PROJECT_SOURCE_DIR}/configs/ships/mariner.yaml
+  plots/sim-los=${PROJECT_SOURCE_DIR}/plots/sim-los.gp)
+set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_configs.cpp)
+set(embedded_deps)
+foreach(pair IN LISTS GUIDANCE_EMBEDDED_FILES)
+  string(REPLACE "=" ";" kv "${pair}")
+  list(GET kv 1 path)
+  list(APPEND embedded_deps ${path})
+endforeach()
+string(REPLACE ";" "\\;" embedded_arg "${GUIDANCE_EMBEDDED_FILES}")
+add_custom_command(OUTPUT ${embedded_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded_cpp} "-DFILES=${embedded_arg}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${embedded_deps} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding configs/ as defaults")
+
+configure_file(include/guidance/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/include/guidance/version.hpp @ONLY)
+
+add_library(guidance
+  src/config.cpp
+  src/json_io.cpp
+  src/batch.cpp
+  src/run_report.cpp
+  ${embedded_cpp})
+add_library(guidance::guidance ALIAS guidance)
+target_include_directories(guidance PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(guidance
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PRIVATE yaml-cpp)
+target_compile_options(guidance PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(guidance PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME guidance)
+
+install(TARGETS guidance EXPORT guidanceTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/guidance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/include/guidance/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guidance)

@@ -1,0 +1,56 @@
+// Angle helpers shared by every model. Radians inside; degrees only at the edges.
+#pragma once
+
+#include <cmath>
+
+namespace guidance {
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kTwoPi = 2.0 * kPi;
+
+constexpr double deg_to_rad(double deg) { return deg * (kPi / 180.0); }
+constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
+
+// Smallest signed angle: maps a to [-pi, pi) as a - 2*pi*floor((a + pi)/(2*pi)).
+// floor keeps it branch-free and valid for ceres::Jet (floor has zero
+// derivative, so d ssa/da = 1 away from the cut) and exact when no wrap is needed.
+template <class S>
+S ssa(const S& a) {
+  using std::floor;
+  return a - kTwoPi * floor((a + kPi) / kTwoPi);
+}
+
+// Clamp to [lo, hi] with comparisons only, so it works for double and Jet
+// (the derivative is 0 on the bound, 1 inside).
+template <class S>
+S saturate(const S& v, double lo, double hi) {
+  if (v > hi) return S(hi);
+  if (v < lo) return S(lo);
+  return v;
+}
+
+template <class S>
+S clamp_between(const S& v, const S& lo, const S& hi) {
+  if (v > hi) return hi;
+  if (v < lo) return lo;
+  return v;
+}
+
+// cos and sin of an angle in degrees, exact at multiples of 90 deg so that a
+// current "toward 090" has no spurious 4.6e-17 north component.
+struct CosSin {
+  double c;
+  double s;
+};
+inline CosSin cos_sin_deg(double deg) {
+  const double q = deg / 90.0;
+  if (q == std::floor(q) && std::isfinite(q)) {
+    const long k = static_cast<long>(std::fmod(std::fmod(q, 4.0) + 4.0, 4.0));
+    static constexpr CosSin table[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    return table[k];
+  }
+  const double r = deg_to_rad(deg);
+  return {std::cos(r), std::sin(r)};
+}
+
+}  // namespace guidance

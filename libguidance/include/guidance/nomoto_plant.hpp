@@ -1,0 +1,86 @@
+// First-order Nomoto ship at constant speed with NED kinematics (seed 001 eq. 1-3, 7).
+//
+// A plant is any type with
+//   static constexpr int kStates;
+//   template <class S> using State = std::array<S, kStates>;
+//   template <class S> State<S> derivative(const State<S>&, const S& delta, const CurrentModel&) const;
+//   template <class S> State<S> initial(const InitialState&) const;
+//   static x(s), y(s), psi(s), r(s) accessors and double speed_mps() const.
+// Guidance, autopilot and criteria see only those, so a 3-DOF model (nonlinear
+// Mariner, MMG) plugs into simulate() without touching them.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "guidance/current.hpp"
+#include "guidance/ship.hpp"
+
+namespace guidance {
+
+struct InitialState {
+  double x_m = 0.0;       // north [m]
+  double y_m = 100.0;     // east [m]; the default path runs north along y = 0, so this is a 100 m offset to starboard
+  double psi_rad = 0.0;   // heading [rad]
+  double r_radps = 0.0;   // yaw rate [rad/s]
+  double delta_rad = 0.0; // rudder angle held before t = 0 [rad] (start of the rate limit)
+};
+
+class NomotoPlant {
+ public:
+  static constexpr int kStates = 4;  // x, y, psi, r
+  template <class S>
+  using State = std::array<S, kStates>;
+
+  explicit NomotoPlant(const Ship& ship)
+      : u_(ship.speed_mps), K_(ship.nomoto_K_per_s), inv_T_(1.0 / ship.nomoto_T_s) {}
+
+  // psi' = r, r' = (K*delta - r)/T, x' = u*cos(psi) + Vc_n, y' = u*sin(psi) + Vc_e.
+  template <class S>
+  State<S> derivative(const State<S>& s, const S& delta, const CurrentModel& current) const {
+    using std::cos;
+    using std::sin;
+    const CurrentVelocity<S> c = current.evaluate(s[2]);
+    return {u_ * cos(s[2]) + c.north, u_ * sin(s[2]) + c.east, s[3], (K_ * delta - s[3]) * inv_T_};
+  }
+
+  template <class S>
+  State<S> initial(const InitialState& i) const {
+    return {S(i.x_m), S(i.y_m), S(i.psi_rad), S(i.r_radps)};
+  }
+
+  template <class S> static const S& x(const State<S>& s) { return s[0]; }
+  template <class S> static const S& y(const State<S>& s) { return s[1]; }
+  template <class S> static const S& psi(const State<S>& s) { return s[2]; }
+  template <class S> static const S& r(const State<S>& s) { return s[3]; }
+
+  double speed_mps() const { return u_; }
+
+ private:
+  double u_;
+  double K_;
+  double inv_T_;
+};
+
+// Classic fixed-step RK4 with the input held over the step (zero-order hold).
+template <class Plant, class S>
+typename Plant::template State<S> rk4_step(const Plant& plant, const typename Plant::template State<S>& s,
+                                           const S& delta, const CurrentModel& current, double dt) {
+  using State = typename Plant::template State<S>;
+  constexpr int n = Plant::kStates;
+  const double h2 = 0.5 * dt;
+  const double h6 = dt / 6.0;
+  const State k1 = plant.derivative(s, delta, current);
+  State t;
+  for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k1[i];
+  const State k2 = plant.derivative(t, delta, current);
+  for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k2[i];
+  const State k3 = plant.derivative(t, delta, current);
+  for (int i = 0; i < n; ++i) t[i] = s[i] + dt * k3[i];
+  const State k4 = plant.derivative(t, delta, current);
+  State out;
+  for (int i = 0; i < n; ++i) out[i] = s[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  return out;
+}
+
+}  // namespace guidance

@@ -1,0 +1,125 @@
+// One closed-loop run: route -> LOS guidance -> PD autopilot -> steering gear -> plant (RK4),
+// scored by the criterion. Templated on the scalar: double for speed, ceres::Jet
+// for derivatives with respect to the gains.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "guidance/angles.hpp"
+#include "guidance/criterion.hpp"
+#include "guidance/los_guidance.hpp"
+#include "guidance/nomoto_plant.hpp"
+#include "guidance/pd_autopilot.hpp"
+#include "guidance/route.hpp"
+#include "guidance/scenario.hpp"
+
+namespace guidance {
+
+// J given to a run whose state stops being finite: large, finite, so an optimiser keeps going.
+inline constexpr double kDivergedCost = 1e15;
+
+// Everything derived from a scenario once, shared by every run of a batch.
+struct PreparedScenario {
+  explicit PreparedScenario(const Scenario& s)
+      : scenario(s),
+        legs(make_legs(s.route)),
+        current(s.current),
+        rudder{s.ship.rudder_max_rad, s.ship.rudder_rate_max_radps},
+        steps(s.steps()) {}
+  Scenario scenario;
+  std::vector<Leg> legs;
+  CurrentModel current;
+  RudderLimits rudder;
+  std::int64_t steps;
+};
+
+// The tuned quantities of a run, in the scalar of the run.
+template <class S>
+LosGains<S> gains_of(const LosParams& p) {
+  return {S(p.K1), S(p.K2), S(p.lookahead_m), S(p.ilos_kappa)};
+}
+
+template <class S>
+struct RunResult {
+  Cost<S> cost;
+  Metrics metrics;
+};
+
+// One row per sample (t = k*dt, k = 0..N-1) and a last row for the final state
+// at t = N*dt, which repeats the rudder held over the last step.
+struct TraceSample {
+  double t_s, x_m, y_m, psi_rad, r_radps, delta_rad, delta_cmd_rad, psi_d_rad, cross_track_m, along_track_m, y_int_m;
+  int leg;
+};
+using Trace = std::vector<TraceSample>;
+
+template <class S, class Plant = NomotoPlant>
+RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosGains<S>& gains, Trace* trace = nullptr) {
+  const Scenario& sc = ps.scenario;
+  const double dt = sc.simulation.dt_s;
+  const double u = plant.speed_mps();
+  const std::int64_t n = ps.steps;
+  using State = typename Plant::template State<S>;
+
+  State s = plant.template initial<S>(sc.initial);
+  S delta_prev(sc.initial.delta_rad);
+  S y_int(0.0);
+  std::size_t leg = 0;
+  CostAccumulator<S> acc(sc.criterion, sc.ship.rudder_max_rad, dt);
+  if (trace) trace->reserve(static_cast<std::size_t>(n) + 1);
+
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    leg = active_leg(ps.legs, leg, Plant::x(s), Plant::y(s), sc.route.switch_distance_m);
+    const Leg& L = ps.legs[leg];
+    const PathErrors<S> e = path_errors(L, Plant::x(s), Plant::y(s));
+    const S psi_d = los_heading(sc.los.law, gains, u, L.course, e.cross_track, y_int);
+    const S cmd = pd_rudder_command(sc.autopilot, psi_d, Plant::psi(s), Plant::r(s));
+    const S delta = apply_rudder_limits(ps.rudder, cmd, delta_prev, dt);
+
+    const S psi_e = sc.criterion.heading_error == HeadingErrorDef::path_minus_heading
+                        ? ssa(S(L.course - Plant::psi(s)))
+                        : ssa(S(psi_d - Plant::psi(s)));
+    acc.add(t, psi_e, delta, e.cross_track);
+    if (trace) {
+      trace->push_back({t, value_of(Plant::x(s)), value_of(Plant::y(s)), value_of(Plant::psi(s)),
+                        value_of(Plant::r(s)), value_of(delta), value_of(cmd), value_of(psi_d),
+                        value_of(e.cross_track), value_of(e.along), value_of(y_int), static_cast<int>(leg)});
+    }
+
+    // ILOS integrator: forward Euler at the guidance rate, like a discrete autopilot would run it.
+    if (sc.los.law == LosLaw::ilos) y_int = y_int + dt * integral_los_rate(gains, u, e.cross_track, y_int);
+    s = rk4_step(plant, s, delta, ps.current, dt);
+    delta_prev = delta;
+  }
+
+  leg = active_leg(ps.legs, leg, Plant::x(s), Plant::y(s), sc.route.switch_distance_m);
+  const PathErrors<S> e_end = path_errors(ps.legs[leg], Plant::x(s), Plant::y(s));
+  RunResult<S> out{acc.cost(), acc.metrics(value_of(e_end.cross_track))};
+  out.metrics.final_integral_state_m = value_of(y_int);
+  if (trace) {
+    const double t_end = static_cast<double>(n) * dt;
+    const double d_last = value_of(delta_prev);
+    trace->push_back({t_end, value_of(Plant::x(s)), value_of(Plant::y(s)), value_of(Plant::psi(s)),
+                      value_of(Plant::r(s)), d_last, d_last, std::numeric_limits<double>::quiet_NaN(),
+                      value_of(e_end.cross_track), value_of(e_end.along), value_of(y_int), static_cast<int>(leg)});
+  }
+  bool finite = std::isfinite(value_of(out.cost.J));
+  for (const S& v : s) finite = finite && std::isfinite(value_of(v));
+  if (!finite) {
+    out.metrics.diverged = true;
+    out.cost.J = S(kDivergedCost);
+  }
+  return out;
+}
+
+// Convenience: one run of a scenario with its own gains.
+inline RunResult<double> simulate(const Scenario& sc, Trace* trace = nullptr) {
+  const PreparedScenario ps(sc);
+  return simulate<double>(ps, NomotoPlant(sc.ship), gains_of<double>(sc.los), trace);
+}
+
+}  // namespace guidance

@@ -1,0 +1,388 @@
+// YAML -> Scenario with strict keys and ranges. Every error names the key path,
+// the offending value and what is allowed.
+#include "guidance/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "guidance/angles.hpp"
+#include "guidance/embedded_configs.hpp"
+
+namespace guidance {
+
+ConfigError::ConfigError(std::string key, std::string value, std::string allowed, std::string source)
+    : std::runtime_error("config key '" + key + "' = " + value + ": " + allowed +
+                         (source.empty() ? std::string() : " (in " + source + ")")),
+      key_(std::move(key)),
+      value_(std::move(value)),
+      allowed_(std::move(allowed)) {}
+
+namespace {
+
+std::string join(const std::set<std::string>& keys) {
+  std::string out;
+  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+std::string show(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+std::string show(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+// Walks one YAML mapping, rejecting keys it does not know.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string path, std::string source, std::set<std::string> allowed)
+      : node_(node), path_(std::move(path)), source_(std::move(source)) {
+    if (!node_.IsMap()) throw ConfigError(path_or_root(), show(node_), "must be a mapping", source_);
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!allowed.count(k)) throw ConfigError(key(k), show(kv.second), "unknown key; allowed: " + join(allowed), source_);
+    }
+  }
+
+  bool has(const std::string& k) const { return static_cast<bool>(node_[k]); }
+  YAML::Node node(const std::string& k) const { return node_[k]; }
+  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+  const std::string& source() const { return source_; }
+
+  // A finite number; NaN and infinities are rejected here, at the boundary.
+  void number(const std::string& k, double& out, double scale = 1.0) const {
+    const YAML::Node n = node_[k];
+    if (!n) return;
+    double v = 0.0;
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(key(k), show(n), "must be a number", source_);
+    }
+    if (!std::isfinite(v)) throw ConfigError(key(k), show(n), "must be a finite number", source_);
+    out = v * scale;
+  }
+
+  std::string text(const std::string& k) const {
+    const YAML::Node n = node_[k];
+    if (!n.IsScalar()) throw ConfigError(key(k), show(n), "must be a string", source_);
+    return n.Scalar();
+  }
+
+  template <class E>
+  void choice(const std::string& k, E& out, const std::vector<std::pair<std::string, E>>& options) const {
+    if (!has(k)) return;
+    const std::string v = text(k);
+    std::string allowed;
+    for (const auto& [name, value] : options) {
+      if (name == v) {
+        out = value;
+        return;
+      }
+      allowed += (allowed.empty() ? "" : ", ") + name;
+    }
+    throw ConfigError(key(k), v, "allowed: " + allowed, source_);
+  }
+
+ private:
+  std::string path_or_root() const { return path_.empty() ? "<document>" : path_; }
+  YAML::Node node_;
+  std::string path_;
+  std::string source_;
+};
+
+YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": not valid YAML: " + e.what());
+  }
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read file '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError("error while reading file '" + path + "'");
+  return ss.str();
+}
+
+void apply_ship(Ship& ship, const YAML::Node& n, const std::string& path, const std::string& source);
+
+void apply_ship_ref(Ship& ship, const YAML::Node& n, const std::string& source) {
+  if (n.IsMap()) return apply_ship(ship, n, "ship", source);
+  if (!n.IsScalar()) throw ConfigError("ship", show(n), "must be a ship name, a path to a ship YAML, or a mapping", source);
+  const std::string ref = n.Scalar();
+  if (auto text = embedded_config_text("ships/" + ref)) {
+    return apply_ship(ship, parse_yaml(*text, "ships/" + ref + ".yaml"), "ship", "ships/" + ref + ".yaml");
+  }
+  if (ref.size() > 5 && (ref.ends_with(".yaml") || ref.ends_with(".yml"))) {
+    const std::string text = read_file(ref);
+    return apply_ship(ship, parse_yaml(text, ref), "ship", ref);
+  }
+  throw ConfigError("ship", ref, "unknown ship; allowed: mariner, or a path ending in .yaml, or an inline mapping", source);
+}
+
+void apply_ship(Ship& ship, const YAML::Node& n, const std::string& path, const std::string& source) {
+  const Section s(n, path == "ship" ? "ship" : path, source,
+                  {"name", "length_m", "speed_mps", "K_per_s", "T_s", "rudder_max_deg", "rudder_rate_max_degps"});
+  if (s.has("name")) ship.name = s.text("name");
+  s.number("length_m", ship.length_m);
+  s.number("speed_mps", ship.speed_mps);
+  s.number("K_per_s", ship.nomoto_K_per_s);
+  s.number("T_s", ship.nomoto_T_s);
+  s.number("rudder_max_deg", ship.rudder_max_rad, kPi / 180.0);
+  s.number("rudder_rate_max_degps", ship.rudder_rate_max_radps, kPi / 180.0);
+}
+
+void apply_route(Route& route, const YAML::Node& n, const std::string& source) {
+  const Section s(n, "route", source, {"waypoints_m", "switch_distance_m"});
+  s.number("switch_distance_m", route.switch_distance_m);
+  if (!s.has("waypoints_m")) return;
+  const YAML::Node w = s.node("waypoints_m");
+  if (!w.IsSequence()) throw ConfigError("route.waypoints_m", show(w), "must be a list of [north_m, east_m] pairs", source);
+  std::vector<Waypoint> pts;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const std::string key = "route.waypoints_m[" + std::to_string(i) + "]";
+    const YAML::Node p = w[i];
+    if (!p.IsSequence() || p.size() != 2) throw ConfigError(key, show(p), "must be a [north_m, east_m] pair", source);
+    double xy[2];
+    for (int j = 0; j < 2; ++j) {
+      try {
+        xy[j] = p[j].as<double>();
+      } catch (const YAML::Exception&) {
+        throw ConfigError(key, show(p), "must hold two numbers", source);
+      }
+      if (!std::isfinite(xy[j])) throw ConfigError(key, show(p), "must hold two finite numbers", source);
+    }
+    pts.push_back({xy[0], xy[1]});
+  }
+  route.waypoints = pts;
+}
+
+void apply_document(Scenario& sc, const YAML::Node& root, const std::string& source) {
+  if (!root || root.IsNull()) return;  // an empty file changes nothing
+  const Section top(root, "", source,
+                    {"name", "mode", "ship", "current", "route", "initial", "guidance", "autopilot", "criterion", "simulation"});
+  if (top.has("name")) sc.name = top.text("name");
+  if (top.has("mode")) {
+    const std::string m = top.text("mode");
+    const auto mode = parse_mode(m);
+    if (!mode) throw ConfigError("mode", m, "allowed: coastal, ocean", source);
+    set_mode(sc, *mode);
+  }
+  if (top.has("ship")) apply_ship_ref(sc.ship, top.node("ship"), source);
+  if (top.has("current")) {
+    const Section s(top.node("current"), "current", source, {"speed_mps", "direction_deg", "frame"});
+    s.number("speed_mps", sc.current.speed_mps);
+    s.number("direction_deg", sc.current.direction_deg);
+    s.choice<CurrentFrame>("frame", sc.current.frame, {{"earth", CurrentFrame::earth}, {"paper-eq7", CurrentFrame::paper_eq7}});
+  }
+  if (top.has("route")) apply_route(sc.route, top.node("route"), source);
+  if (top.has("initial")) {
+    const Section s(top.node("initial"), "initial", source, {"x_m", "y_m", "psi_deg", "r_degps", "delta_deg"});
+    s.number("x_m", sc.initial.x_m);
+    s.number("y_m", sc.initial.y_m);
+    s.number("psi_deg", sc.initial.psi_rad, kPi / 180.0);
+    s.number("r_degps", sc.initial.r_radps, kPi / 180.0);
+    s.number("delta_deg", sc.initial.delta_rad, kPi / 180.0);
+  }
+  if (top.has("guidance")) {
+    const Section s(top.node("guidance"), "guidance", source, {"law", "K1", "K2", "lookahead_m", "lookahead_lpp", "ilos_kappa"});
+    s.choice<LosLaw>("law", sc.los.law, {{"paper", LosLaw::paper}, {"lookahead", LosLaw::lookahead}, {"ilos", LosLaw::ilos}});
+    s.number("K1", sc.los.K1);
+    s.number("K2", sc.los.K2);
+    if (s.has("lookahead_m") && s.has("lookahead_lpp"))
+      throw ConfigError("guidance.lookahead_lpp", show(s.node("lookahead_lpp")), "give lookahead_m or lookahead_lpp, not both", source);
+    s.number("lookahead_m", sc.los.lookahead_m);
+    if (s.has("lookahead_lpp")) {
+      double n = 0.0;
+      s.number("lookahead_lpp", n);
+      if (!(n > 0.0)) throw ConfigError("guidance.lookahead_lpp", show(n), "must be > 0 (Delta = n*Lpp)", source);
+      sc.los.lookahead_m = n * sc.ship.length_m;
+    }
+    s.number("ilos_kappa", sc.los.ilos_kappa);
+  }
+  if (top.has("autopilot")) {
+    const Section s(top.node("autopilot"), "autopilot", source, {"kp", "kd_s"});
+    s.number("kp", sc.autopilot.kp);
+    s.number("kd_s", sc.autopilot.kd_s);
+  }
+  if (top.has("criterion")) {
+    const Section s(top.node("criterion"), "criterion", source, {"w_heading", "w_rudder", "heading_error", "settling_time_s", "penalty"});
+    s.number("w_heading", sc.criterion.w_heading);
+    s.number("w_rudder", sc.criterion.w_rudder);
+    s.number("settling_time_s", sc.criterion.settling_time_s);
+    s.choice<HeadingErrorDef>("heading_error", sc.criterion.heading_error,
+                              {{"path-minus-heading", HeadingErrorDef::path_minus_heading},
+                               {"desired-minus-heading", HeadingErrorDef::desired_minus_heading}});
+    if (s.has("penalty")) {
+      const Section p(s.node("penalty"), "criterion.penalty", source, {"corridor_m", "weight", "scale", "form"});
+      p.number("corridor_m", sc.criterion.penalty.corridor_m);
+      p.number("weight", sc.criterion.penalty.weight);
+      p.number("scale", sc.criterion.penalty.scale);
+      p.choice<PenaltyForm>("form", sc.criterion.penalty.form, {{"quadratic", PenaltyForm::quadratic}, {"linear", PenaltyForm::linear}});
+    }
+  }
+  if (top.has("simulation")) {
+    const Section s(top.node("simulation"), "simulation", source, {"dt_s", "horizon_s"});
+    s.number("dt_s", sc.simulation.dt_s);
+    s.number("horizon_s", sc.simulation.horizon_s);
+  }
+}
+
+// Range checks, one place. `must(cond, key, value, allowed)`.
+void must(bool ok, const std::string& key, double value, const std::string& allowed) {
+  if (!ok) throw ConfigError(key, show(value), allowed);
+}
+
+}  // namespace
+
+std::optional<Mode> parse_mode(const std::string& s) {
+  if (s == "coastal") return Mode::coastal;
+  if (s == "ocean") return Mode::ocean;
+  return std::nullopt;
+}
+
+void set_mode(Scenario& s, Mode m) {
+  s.mode = m;
+  s.criterion.penalty.enabled = (m == Mode::coastal);
+}
+
+std::optional<std::string> embedded_config_text(const std::string& name) {
+  for (const auto& f : embedded::files())
+    if (name == f.name) return std::string(f.text);
+  return std::nullopt;
+}
+
+Scenario apply_yaml_text(Scenario base, const std::string& yaml_text, const std::string& source) {
+  apply_document(base, parse_yaml(yaml_text, source), source);
+  return base;
+}
+
+Scenario default_scenario(Mode mode) {
+  // The ocean file only states what differs from the coastal one.
+  Scenario s = apply_yaml_text(Scenario{}, *embedded_config_text("coastal"), "configs/coastal.yaml");
+  if (mode == Mode::ocean) s = apply_yaml_text(s, *embedded_config_text("ocean"), "configs/ocean.yaml");
+  set_mode(s, mode);
+  return s;
+}
+
+Scenario load_scenario_file(const std::string& path, std::optional<Mode> mode_override) {
+  const std::string text = read_file(path);
+  const YAML::Node root = parse_yaml(text, path);
+  // The mode decides which defaults lie underneath, so it is read first.
+  Mode mode = Mode::coastal;
+  if (root.IsMap() && root["mode"] && root["mode"].IsScalar()) {
+    const auto m = parse_mode(root["mode"].Scalar());
+    if (!m) throw ConfigError("mode", root["mode"].Scalar(), "allowed: coastal, ocean", path);
+    mode = *m;
+  }
+  if (mode_override) mode = *mode_override;
+  Scenario s = default_scenario(mode);
+  apply_document(s, root, path);
+  set_mode(s, mode);
+  return s;
+}
+
+void validate(const Scenario& s) {
+  const Ship& sh = s.ship;
+  must(sh.length_m > 0.0, "ship.length_m", sh.length_m, "must be > 0 [m]");
+  must(sh.speed_mps > 0.0 && sh.speed_mps <= 50.0, "ship.speed_mps", sh.speed_mps, "must be in (0, 50] [m/s]");
+  must(sh.nomoto_K_per_s > 0.0 && sh.nomoto_K_per_s <= 10.0, "ship.K_per_s", sh.nomoto_K_per_s, "must be in (0, 10] [1/s]");
+  must(sh.nomoto_T_s > 0.0 && sh.nomoto_T_s <= 1e4, "ship.T_s", sh.nomoto_T_s, "must be in (0, 10000] [s]");
+  must(sh.rudder_max_rad > 0.0 && sh.rudder_max_rad <= kPi / 2.0, "ship.rudder_max_deg", rad_to_deg(sh.rudder_max_rad),
+       "must be in (0, 90] [deg]");
+  must(sh.rudder_rate_max_radps >= 0.0, "ship.rudder_rate_max_degps", rad_to_deg(sh.rudder_rate_max_radps),
+       "must be >= 0 [deg/s] (0 turns the rate limit off)");
+  must(std::isfinite(s.current.direction_deg), "current.direction_deg", s.current.direction_deg, "must be a finite angle [deg]");
+  must(s.current.speed_mps >= 0.0 && s.current.speed_mps <= 20.0, "current.speed_mps", s.current.speed_mps,
+       "must be in [0, 20] [m/s]");
+  must(s.route.waypoints.size() >= 2, "route.waypoints_m", static_cast<double>(s.route.waypoints.size()),
+       "needs at least 2 way-points");
+  for (std::size_t i = 0; i + 1 < s.route.waypoints.size(); ++i) {
+    const auto& a = s.route.waypoints[i];
+    const auto& b = s.route.waypoints[i + 1];
+    must(std::hypot(b.north_m - a.north_m, b.east_m - a.east_m) > 0.0, "route.waypoints_m[" + std::to_string(i + 1) + "]",
+         b.north_m, "must differ from the previous way-point");
+  }
+  must(s.route.switch_distance_m >= 0.0, "route.switch_distance_m", s.route.switch_distance_m, "must be >= 0 [m]");
+  must(s.los.K1 > 0.0, "guidance.K1", s.los.K1, "must be > 0");
+  must(s.los.K2 > 0.0, "guidance.K2", s.los.K2, "must be > 0 [s]");
+  must(s.los.lookahead_m > 0.0, "guidance.lookahead_m", s.los.lookahead_m, "must be > 0 [m]");
+  must(s.los.ilos_kappa >= 0.0, "guidance.ilos_kappa", s.los.ilos_kappa, "must be >= 0");
+  must(s.autopilot.kp > 0.0, "autopilot.kp", s.autopilot.kp, "must be > 0");
+  must(s.autopilot.kd_s >= 0.0, "autopilot.kd_s", s.autopilot.kd_s, "must be >= 0 [s]");
+  must(s.criterion.w_heading >= 0.0, "criterion.w_heading", s.criterion.w_heading, "must be >= 0");
+  must(s.criterion.w_rudder >= 0.0, "criterion.w_rudder", s.criterion.w_rudder, "must be >= 0");
+  must(s.criterion.settling_time_s >= 0.0, "criterion.settling_time_s", s.criterion.settling_time_s, "must be >= 0 [s]");
+  must(s.criterion.penalty.corridor_m > 0.0, "criterion.penalty.corridor_m", s.criterion.penalty.corridor_m, "must be > 0 [m]");
+  must(s.criterion.penalty.weight >= 0.0, "criterion.penalty.weight", s.criterion.penalty.weight, "must be >= 0");
+  must(s.criterion.penalty.scale > 0.0, "criterion.penalty.scale", s.criterion.penalty.scale, "must be > 0");
+  const double dt = s.simulation.dt_s;
+  const double h = s.simulation.horizon_s;
+  must(dt > 0.0 && dt <= 10.0, "simulation.dt_s", dt, "must be in (0, 10] [s]");
+  must(h >= dt, "simulation.horizon_s", h, "must be >= simulation.dt_s (" + show(dt) + " s)");
+  must(h / dt <= 1e8, "simulation.horizon_s", h, "gives more than 1e8 steps; raise dt_s or shorten the horizon");
+  const double steps = h / dt;
+  must(std::abs(steps - std::round(steps)) <= 1e-9 * steps, "simulation.horizon_s", h,
+       "must be a whole number of steps of dt_s (" + show(dt) + " s)");
+}
+
+nlohmann::json to_json(const Scenario& s) {
+  nlohmann::json wp = nlohmann::json::array();
+  for (const auto& w : s.route.waypoints) wp.push_back({w.north_m, w.east_m});
+  return {
+      {"name", s.name},
+      {"mode", to_string(s.mode)},
+      {"ship",
+       {{"name", s.ship.name},
+        {"length_m", s.ship.length_m},
+        {"speed_mps", s.ship.speed_mps},
+        {"K_per_s", s.ship.nomoto_K_per_s},
+        {"T_s", s.ship.nomoto_T_s},
+        {"rudder_max_deg", rad_to_deg(s.ship.rudder_max_rad)},
+        {"rudder_rate_max_degps", rad_to_deg(s.ship.rudder_rate_max_radps)}}},
+      {"current", {{"speed_mps", s.current.speed_mps}, {"direction_deg", s.current.direction_deg}, {"frame", to_string(s.current.frame)}}},
+      {"route", {{"waypoints_m", wp}, {"switch_distance_m", s.route.switch_distance_m}}},
+      {"initial",
+       {{"x_m", s.initial.x_m},
+        {"y_m", s.initial.y_m},
+        {"psi_deg", rad_to_deg(s.initial.psi_rad)},
+        {"r_degps", rad_to_deg(s.initial.r_radps)},
+        {"delta_deg", rad_to_deg(s.initial.delta_rad)}}},
+      {"guidance",
+       {{"law", to_string(s.los.law)},
+        {"K1", s.los.K1},
+        {"K2", s.los.K2},
+        {"lookahead_m", s.los.lookahead_m},
+        {"ilos_kappa", s.los.ilos_kappa}}},
+      {"autopilot", {{"kp", s.autopilot.kp}, {"kd_s", s.autopilot.kd_s}}},
+      {"criterion",
+       {{"w_heading", s.criterion.w_heading},
+        {"w_rudder", s.criterion.w_rudder},
+        {"heading_error", to_string(s.criterion.heading_error)},
+        {"settling_time_s", s.criterion.settling_time_s},
+        {"penalty",
+         {{"corridor_m", s.criterion.penalty.corridor_m},
+          {"weight", s.criterion.penalty.weight},
+          {"scale", s.criterion.penalty.scale},
+          {"form", to_string(s.criterion.penalty.form)}}}}},
+      {"simulation", {{"dt_s", s.simulation.dt_s}, {"horizon_s", s.simulation.horizon_s}}},
+  };
+}
+
+}  // namespace guidance

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project builds and tests with; idempotent:
+# a package that is already installed is not asked for again, and nothing is
+# downloaded when everything is present.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  libeigen3-dev          # Eigen 3.4: batch arrays
+  libnlopt-cxx-dev       # NLopt 2.7 C++ API (nlopt.hpp, nlopt_cxx)
+  libceres-dev           # Ceres Solver 2.1
+  libcli11-dev           # CLI11 2.1
+  catch2                 # Catch2 v2 (catch2/catch.hpp)
+  libyaml-cpp-dev        # yaml-cpp 0.7
+  nlohmann-json3-dev     # nlohmann-json 3.11
+  gnuplot-nox            # plots from committed scripts
+  libomp-dev             # OpenMP runtime for clang builds (GCC brings libgomp)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done" >&2

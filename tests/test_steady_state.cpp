@@ -1,0 +1,149 @@
+// Steady state of the closed LOS loop under a constant cross current.
+//
+// Path north along y = 0, current 0.75 m/s toward 090 (i.e. toward starboard of
+// the path), Mariner at u = 7.7 m/s, ship started on the path. At equilibrium
+// the Nomoto plant needs r = 0 and hence delta = 0, so the PD autopilot holds
+// psi = psi_d exactly and y' = 0 fixes the heading:
+//   earth frame:  u*sin(psi) + Vc = 0           -> psi = -asin(Vc/u)
+//   paper eq. 7:  u*sin(psi) + Vc*cos(psi) = 0  -> psi = -atan(Vc/u)
+// With the fixed look-ahead law psi_d = atan(-Pe/Delta) this gives
+//   Pe = Delta*tan(asin(Vc/u))  (earth)   and   Pe = Delta*Vc/u  (paper_eq7).
+// The equilibrium is also an exact fixed point of the discrete loop (RK4 with a
+// constant psi just adds dt*y'), so only the decay of the transient limits the
+// agreement; 5000 s is > 25 periods of the slowest mode even at Delta = 100 m.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "guidance/simulate.hpp"
+
+using namespace guidance;
+
+namespace {
+
+constexpr double kVc = 0.75;  // current speed [m/s]
+constexpr double kU = 7.7;    // Mariner surge speed [m/s]
+
+Scenario cross_current_scenario(LosLaw law, CurrentFrame frame, double direction_deg = 90.0) {
+  Scenario sc;
+  sc.ship = mariner();
+  sc.ship.speed_mps = kU;
+  sc.current.speed_mps = kVc;
+  sc.current.direction_deg = direction_deg;
+  sc.current.frame = frame;
+  sc.route.waypoints = {{0.0, 0.0}, {200000.0, 0.0}};  // north along y = 0, far longer than the run
+  sc.initial = InitialState{};
+  sc.initial.y_m = 0.0;  // start on the path: the offset must come from the current alone
+  sc.los.law = law;
+  sc.simulation = {0.5, 5000.0};
+  return sc;
+}
+
+double final_pe_lookahead(double delta_m, CurrentFrame frame, double direction_deg = 90.0) {
+  Scenario sc = cross_current_scenario(LosLaw::lookahead, frame, direction_deg);
+  sc.los.lookahead_m = delta_m;
+  const RunResult<double> r = simulate(sc);
+  REQUIRE_FALSE(r.metrics.diverged);
+  return r.metrics.final_cross_track_m;
+}
+
+double rel_diff(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+}  // namespace
+
+TEST_CASE("Lookahead LOS, earth-frame current: steady Pe = Delta*tan(asin(Vc/u)), to starboard",
+          "[steady_state][lookahead]") {
+  const double tan_crab = std::tan(std::asin(kVc / kU));
+  for (const double delta_m : {100.0, 200.0, 400.0}) {
+    INFO("Delta = " << delta_m << " m");
+    const double pe = final_pe_lookahead(delta_m, CurrentFrame::earth);
+    const double expected = delta_m * tan_crab;
+    // Current toward starboard pushes the ship to starboard: Pe > 0.
+    CHECK(pe > 0.0);
+    CHECK(rel_diff(pe, expected) < 1e-3);
+    // The two frames differ by ~0.5 %, so 0.1 % really tells them apart:
+    // the earth-frame run must NOT match the paper_eq7 formula.
+    CHECK(rel_diff(pe, delta_m * kVc / kU) > 1e-3);
+  }
+}
+
+TEST_CASE("Lookahead LOS, paper_eq7 current: steady Pe = Delta*Vc/u", "[steady_state][lookahead]") {
+  for (const double delta_m : {100.0, 200.0, 400.0}) {
+    INFO("Delta = " << delta_m << " m");
+    const double pe = final_pe_lookahead(delta_m, CurrentFrame::paper_eq7);
+    const double expected = delta_m * kVc / kU;
+    CHECK(pe > 0.0);
+    CHECK(rel_diff(pe, expected) < 1e-3);
+    CHECK(rel_diff(pe, delta_m * std::tan(std::asin(kVc / kU))) > 1e-3);
+  }
+}
+
+TEST_CASE("Lookahead LOS: a current toward port mirrors the steady offset (Pe < 0)", "[steady_state][lookahead]") {
+  // beta = 270 is the mirror image of beta = 90 about the path; cos_sin_deg is
+  // exact at 270, so the runs are mirror images up to rounding.
+  for (const CurrentFrame frame : {CurrentFrame::earth, CurrentFrame::paper_eq7}) {
+    INFO("frame = " << to_string(frame));
+    const double starboard = final_pe_lookahead(200.0, frame, 90.0);
+    const double port = final_pe_lookahead(200.0, frame, 270.0);
+    CHECK(port < 0.0);
+    CHECK(port == Approx(-starboard).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("Lookahead LOS without current stays on the path", "[steady_state][lookahead]") {
+  // Control run: the steady offsets above are caused by the current, nothing else.
+  Scenario sc = cross_current_scenario(LosLaw::lookahead, CurrentFrame::earth);
+  sc.current.speed_mps = 0.0;
+  sc.los.lookahead_m = 200.0;
+  const RunResult<double> r = simulate(sc);
+  CHECK(std::abs(r.metrics.final_cross_track_m) < 1e-9);
+  CHECK(r.metrics.max_abs_cross_track_m < 1e-9);
+}
+
+TEST_CASE("ILOS removes the steady cross-track error and its integrator holds the crab angle",
+          "[steady_state][ilos]") {
+  Scenario sc = cross_current_scenario(LosLaw::ilos, CurrentFrame::earth);
+  sc.los.lookahead_m = 241.5;
+  const double kappa = sc.los.ilos_kappa;  // default 0.2
+  const RunResult<double> r = simulate(sc);
+  REQUIRE_FALSE(r.metrics.diverged);
+  CHECK(std::abs(r.metrics.final_cross_track_m) < 0.1);
+
+  // At Pe = 0 the guidance still has to command the crab heading -asin(Vc/u),
+  // so atan(kappa*y_int/Delta) = asin(Vc/u): y_int = Delta*tan(asin(Vc/u))/kappa.
+  const double y_int_expected = sc.los.lookahead_m * std::tan(std::asin(kVc / kU)) / kappa;
+  CHECK(rel_diff(r.metrics.final_integral_state_m, y_int_expected) < 1e-3);
+
+  // The same Delta without the integral term keeps a ~23.6 m offset, so the
+  // ILOS result is not an accident of the scenario.
+  const double pe_plain = final_pe_lookahead(241.5, CurrentFrame::earth);
+  CHECK(pe_plain > 20.0);
+}
+
+TEST_CASE("Paper LOS law (K1, K2) reaches the same steady state as lookahead with Delta = K2*u/K1",
+          "[steady_state][paper]") {
+  // Gains chosen with Delta well above the linear stability limit (~68 m for the
+  // default PD gains), so both runs settle.
+  struct Gains {
+    double K1, K2;
+  };
+  for (const Gains g : {Gains{1.0, 30.0}, Gains{2.0, 50.0}}) {
+    const double delta_m = g.K2 * kU / g.K1;
+    INFO("K1 = " << g.K1 << ", K2 = " << g.K2 << ", Delta = " << delta_m << " m");
+    for (const CurrentFrame frame : {CurrentFrame::earth, CurrentFrame::paper_eq7}) {
+      INFO("frame = " << to_string(frame));
+      Scenario sc = cross_current_scenario(LosLaw::paper, frame);
+      sc.los.K1 = g.K1;
+      sc.los.K2 = g.K2;
+      REQUIRE(lookahead_distance(sc.los, kU) == Approx(delta_m).epsilon(1e-15));
+      const RunResult<double> paper = simulate(sc);
+      REQUIRE_FALSE(paper.metrics.diverged);
+      const double pe_lookahead = final_pe_lookahead(delta_m, frame);
+      // Same loop up to the rounding of K1/(K2*u) versus 1/Delta.
+      CHECK(paper.metrics.final_cross_track_m == Approx(pe_lookahead).epsilon(1e-9));
+      const double expected =
+          frame == CurrentFrame::earth ? delta_m * std::tan(std::asin(kVc / kU)) : delta_m * kVc / kU;
+      CHECK(rel_diff(paper.metrics.final_cross_track_m, expected) < 1e-3);
+    }
+  }
+}
