@@ -25,3 +25,11 @@ if(catch_cmake)
 else()
   add_test(NAME guidance_tests COMMAND guidance_tests)
 endif()
+
+if(GUIDANCE_BUILD_APPS)
+  add_test(NAME cli.sim-los COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_los_cli_test.sh $<TARGET_FILE:sim-los>)
+endif()
+
+# find_package(guidance) from an installed tree (needs the library built first).
+add_test(NAME package.find_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -36,11 +37,15 @@ std::string show(const YAML::Node& n) {
   return e.c_str();
 }
 
+// Shortest text that reads back as the same double (0.05, not 0.050000000000000003).
 std::string show(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  return o.str();
+  for (int p = 6; p <= 17; ++p) {
+    std::ostringstream o;
+    o.precision(p);
+    o << v;
+    if (std::strtod(o.str().c_str(), nullptr) == v || !std::isfinite(v)) return o.str();
+  }
+  return std::to_string(v);
 }
 
 // Walks one YAML mapping, rejecting keys it does not know.

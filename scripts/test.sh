@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds and runs every test through ctest: a Release
+# build, then an AddressSanitizer + UndefinedBehaviorSanitizer build of the same tests.
+# --fast skips the sanitizer build.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+jobs=$(nproc)
+bash "$root/scripts/install-deps.sh"
+
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$root/build" -j"$jobs"
+ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
+
+if [ "${1:-}" != "--fast" ]; then
+  cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGUIDANCE_SANITIZE=ON >/dev/null
+  cmake --build "$root/build-asan" -j"$jobs"
+  # The find_package test installs and rebuilds the project; it is covered by the Release pass.
+  ASAN_OPTIONS=detect_leaks=1 ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" -E '^package\.'
+fi

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Command-line contract of sim-los: outputs, exit codes, messages, no partial files.
+# Usage: sim_los_cli_test.sh PATH/TO/sim-los
+set -u
+bin=$(realpath "$1")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+pass=0 fail=0
+
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name" >&2; fi
+}
+run() {  # run EXPECTED_CODE ARGS... ; stdout -> out.txt, stderr -> err.txt, code -> $code
+  local expected="$1"; shift
+  "$bin" "$@" >out.txt 2>err.txt
+  code=$?
+  if [ "$code" -ne "$expected" ]; then
+    echo "FAIL: sim-los $* exited $code, expected $expected; stderr:" >&2; cat err.txt >&2
+    fail=$((fail + 1))
+  else
+    pass=$((pass + 1))
+  fi
+}
+no_outputs() { [ ! -e run.csv ] && [ ! -e run.json ] && [ -z "$(ls -A | grep -v -e '^out.txt$' -e '^err.txt$' -e '\.yaml$')" ]; }
+
+# Embedded defaults, JSON on stdout with the documented keys.
+run 0 --mode coastal --horizon-s 200
+for key in J J_koyama J_koyama_deg2 penalty lookahead_m final_cross_track_m max_abs_cross_track_m rms_cross_track_m config version; do
+  check "stdout JSON has \"$key\"" grep -q "\"$key\":" out.txt
+done
+check "Delta of the paper's gains is 29.7 m" grep -q '"lookahead_m": 29.7' out.txt
+check "the ray degeneracy is stated" grep -q 'only through Delta' err.txt
+
+# Files: CSV with unit-suffixed headers, JSON file instead of stdout.
+run 0 --law lookahead --lookahead-m 241.5 --horizon-s 100 --csv run.csv --json run.json --quiet
+check "CSV header" grep -q '^t_s,x_m,y_m,psi_deg,r_degps,delta_deg,delta_cmd_deg,psi_d_deg,cross_track_m' run.csv
+check "CSV rows: 1000 samples + final state + header" [ "$(wc -l < run.csv)" -eq 1002 ]
+check "final row writes NaN explicitly" grep -q ',NaN,' run.csv
+check "JSON file written" grep -q '"law": "lookahead"' run.json
+check "stdout empty with --json" [ ! -s out.txt ]
+check "--quiet keeps stderr empty" [ ! -s err.txt ]
+rm -f run.csv run.json
+
+# Bad values: exit 2, message names key, value and range; nothing written.
+run 2 --K2 -1 --csv run.csv --json run.json
+check "K2 message" grep -q "guidance.K2' = -1: must be > 0" err.txt
+check "no partial files after a bad K2" no_outputs
+run 2 --K1 nan --csv run.csv
+check "NaN K1 message" grep -q "guidance.K1' = nan" err.txt
+check "no partial files after NaN" no_outputs
+run 2 --horizon-s 0.05 --json run.json
+check "horizon shorter than dt" grep -q "simulation.horizon_s' = 0.05: must be >= simulation.dt_s" err.txt
+check "no partial files after a short horizon" no_outputs
+printf 'ship: {T_s: -3}\n' > negT.yaml
+run 2 --config negT.yaml --json run.json
+check "negative T" grep -q "ship.T_s' = -3: must be in (0, 10000]" err.txt
+printf 'current: {speed: 1}\n' > unknown.yaml
+run 2 --config unknown.yaml
+check "unknown key" grep -q "current.speed' = 1: unknown key; allowed: direction_deg, frame, speed_mps (in unknown.yaml)" err.txt
+printf 'guidance: {K1: .nan}\n' > nan.yaml
+run 2 --config nan.yaml
+check "NaN in a config" grep -q "guidance.K1' = .nan: must be a finite number" err.txt
+
+# Unreadable input: exit 3.
+run 3 --config /nonexistent/scenario.yaml --json run.json
+check "unreadable file message" grep -q "cannot read file '/nonexistent/scenario.yaml'" err.txt
+check "no partial files after an unreadable config" no_outputs
+
+# Unwritable output: exit 4, checked before the run.
+run 4 --json /nonexistent/dir/run.json
+check "unwritable output message" grep -q "does not exist" err.txt
+
+# Usage errors keep CLI11's codes.
+run 109 --bogus-flag
+run 105 --mode harbour
+run 105 --current-frame body
+run 0 --help
+check "--help documents exit codes" grep -q "Exit codes" out.txt
+check "--help has examples" grep -q "sim-los --mode coastal" out.txt
+
+# The paper's eq. 7 frame changes the result; earth is the default.
+run 0 --current-frame paper-eq7 --horizon-s 100 --quiet
+check "frame recorded" grep -q '"frame": "paper-eq7"' out.txt
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the built project into a scratch prefix and builds a consumer against it.
+# Usage: run_consumer_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(realpath "$1"); src=$(realpath "$2")
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+cmake -S "$src/tests/consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/build" >/dev/null
+"$work/build/consumer"
