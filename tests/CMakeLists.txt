@@ -4,8 +4,10 @@ set(GUIDANCE_UNIT_TESTS
   test_config.cpp
   test_steady_state.cpp
   test_dynamics.cpp
-  test_degeneracy_and_jet.cpp
   test_batch.cpp)
+if(GUIDANCE_WITH_CERES)
+  list(APPEND GUIDANCE_UNIT_TESTS test_degeneracy_and_jet.cpp)  # needs ceres/jet.h
+endif()
 set(existing_tests)
 foreach(t IN LISTS GUIDANCE_UNIT_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t})
@@ -19,12 +21,12 @@ if(GUIDANCE_WITH_CERES)
 endif()
 target_compile_definitions(guidance_tests PRIVATE GUIDANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-include(${Catch2_DIR}/Catch.cmake OPTIONAL RESULT_VARIABLE catch_cmake)
-if(catch_cmake)
-  catch_discover_tests(guidance_tests)
-else()
-  add_test(NAME guidance_tests COMMAND guidance_tests)
-endif()
+# One ctest entry per source file (Catch's filenames-as-tags), so names with
+# commas and brackets need no escaping and a failure points at its file.
+foreach(t IN LISTS existing_tests)
+  get_filename_component(stem ${t} NAME_WE)
+  add_test(NAME unit.${stem} COMMAND guidance_tests "--filenames-as-tags" "[#${stem}]")
+endforeach()
 
 if(GUIDANCE_BUILD_APPS)
   add_test(NAME cli.sim-los COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_los_cli_test.sh $<TARGET_FILE:sim-los>)

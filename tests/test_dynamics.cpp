@@ -282,13 +282,16 @@ TEST_CASE("ssa() maps to [-pi, pi) and is the identity inside", "[angles]") {
   }
 }
 
-TEST_CASE("ssa() of the largest double below pi stays in [-pi, pi) (known edge case)", "[angles][!mayfail]") {
-  // a = nextafter(pi, 0) lies inside (-pi, pi), so ssa must return it unchanged.
-  // But a + pi rounds up to 2*pi, floor(1.0) = 1, and the result is
-  // a - 2*pi = -pi - 4.4e-16 < -pi. Tagged [!mayfail] until angles.hpp is fixed.
+TEST_CASE("ssa() of the largest double below pi stays in [-pi, pi) (rounding edge case)", "[angles]") {
+  // a = nextafter(pi, 0) lies inside (-pi, pi), so ssa must return it unchanged,
+  // although a + pi rounds up to 2*pi and floor() alone would give -pi - 4.4e-16.
   const double a = std::nextafter(kPi, 0.0);
   CHECK(ssa(a) >= -kPi);
+  CHECK(ssa(a) < kPi);
   CHECK(ssa(a) == a);
+  const double b = 5.0 * kPi - 4.0 * std::numeric_limits<double>::epsilon();
+  CHECK(ssa(b) >= -kPi);
+  CHECK(ssa(b) < kPi);
 }
 
 TEST_CASE("cos_sin_deg() is exact at multiples of 90 deg", "[angles]") {

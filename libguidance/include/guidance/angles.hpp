@@ -14,10 +14,14 @@ constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
 // Smallest signed angle: maps a to [-pi, pi) as a - 2*pi*floor((a + pi)/(2*pi)).
 // floor keeps it branch-free and valid for ceres::Jet (floor has zero
 // derivative, so d ssa/da = 1 away from the cut) and exact when no wrap is needed.
+// Just below an odd multiple of pi, a + pi can round up to a multiple of 2*pi
+// and land the result one ulp below -pi; the final comparison puts it back.
 template <class S>
 S ssa(const S& a) {
   using std::floor;
-  return a - kTwoPi * floor((a + kPi) / kTwoPi);
+  S w = a - kTwoPi * floor((a + kPi) / kTwoPi);
+  if (w < -kPi) w = w + kTwoPi;
+  return w;
 }
 
 // Clamp to [lo, hi] with comparisons only, so it works for double and Jet
