@@ -32,6 +32,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_subdirectory(libguidance)
+add_subdirectory(optimizers)
 if(GUIDANCE_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps)

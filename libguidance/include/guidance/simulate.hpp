@@ -56,8 +56,13 @@ struct TraceSample {
 };
 using Trace = std::vector<TraceSample>;
 
+// `residuals`, when given, receives J as a sum of squares (for least-squares
+// solvers): per sample sqrt(w_heading/N)*psi_e, sqrt(w_rudder/N)*delta and, with
+// the penalty on, sqrt(weight/(scale*N))*excess (quadratic form) or
+// sqrt(weight*excess/(scale*N)) (linear form); sum(r^2) == J up to rounding.
 template <class S, class Plant = NomotoPlant>
-RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosGains<S>& gains, Trace* trace = nullptr) {
+RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosGains<S>& gains, Trace* trace = nullptr,
+                      std::vector<S>* residuals = nullptr) {
   const Scenario& sc = ps.scenario;
   const double dt = sc.simulation.dt_s;
   const double u = plant.speed_mps();
@@ -70,6 +75,15 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
   std::size_t leg = 0;
   CostAccumulator<S> acc(sc.criterion, sc.ship.rudder_max_rad, dt);
   if (trace) trace->reserve(static_cast<std::size_t>(n) + 1);
+  const PenaltyOptions& pen = sc.criterion.penalty;
+  const double rn = static_cast<double>(n);
+  const double r_heading = std::sqrt(sc.criterion.w_heading / rn);
+  const double r_rudder = std::sqrt(sc.criterion.w_rudder / rn);
+  const double r_penalty = std::sqrt(pen.weight / (pen.scale * rn));
+  if (residuals) {
+    residuals->clear();
+    residuals->reserve(static_cast<std::size_t>(n) * (pen.enabled ? 3 : 2));
+  }
 
   for (std::int64_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -84,6 +98,18 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
                         ? ssa(S(L.course - Plant::psi(s)))
                         : ssa(S(psi_d - Plant::psi(s)));
     acc.add(t, psi_e, delta, e.cross_track);
+    if (residuals) {
+      using std::abs;
+      using std::sqrt;
+      residuals->push_back(r_heading * psi_e);
+      residuals->push_back(r_rudder * delta);
+      if (pen.enabled) {
+        const S excess = abs(e.cross_track) - pen.corridor_m;
+        if (!(excess > 0.0)) residuals->push_back(S(0.0));
+        else if (pen.form == PenaltyForm::quadratic) residuals->push_back(r_penalty * excess);
+        else residuals->push_back(r_penalty * sqrt(excess));
+      }
+    }
     if (trace) {
       trace->push_back({t, value_of(Plant::x(s)), value_of(Plant::y(s)), value_of(Plant::psi(s)),
                         value_of(Plant::r(s)), value_of(delta), value_of(cmd), value_of(psi_d),

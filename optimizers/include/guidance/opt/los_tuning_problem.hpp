@@ -1,0 +1,92 @@
+// LOS gain tuning as a BoxProblem: the scenario's law decides what is tuned.
+//   paper law, coastal: x = (K1, K2)        paper law, ocean: x = (K2), K1 fixed at 1 (seed 001)
+//   lookahead law:      x = (Delta)          ilos law:         x = (Delta, kappa)
+#pragma once
+
+#include <memory>
+
+#include "guidance/batch.hpp"
+#include "guidance/opt/problem.hpp"
+#include "guidance/scenario.hpp"
+
+namespace guidance::opt {
+
+struct TuningBounds {
+  double K1_min = 0.1, K1_max = 30.0;        // paper law, coastal [-]
+  double K2_min = 1.0, K2_max = 100.0;       // paper law [s]
+  double lookahead_min_m = 20.0, lookahead_max_m = 2000.0;  // lookahead and ilos laws [m]
+  double kappa_min = 0.0, kappa_max = 2.0;   // ilos [-]
+  double ocean_K1 = 1.0;                     // K1 held fixed in ocean mode
+};
+
+// Rejects empty or inverted bounds with the key, the values and the rule.
+void validate(const TuningBounds& b);
+
+class LosTuningProblem : public BoxProblem {
+ public:
+  LosTuningProblem(const Scenario& sc, const TuningBounds& bounds, int threads = 0);
+
+  std::size_t dimension() const override { return lower_.size(); }
+  const std::vector<double>& lower() const override { return lower_; }
+  const std::vector<double>& upper() const override { return upper_; }
+  std::vector<std::string> names() const override { return names_; }
+  void evaluate(std::span<const double> xs, std::span<double> J) const override;
+  bool has_gradient() const override { return true; }
+  double evaluate_gradient(std::span<const double> x, std::span<double> grad) const override;
+  bool has_constraint() const override { return true; }
+  // max |Pe| after the settling time minus the corridor [m]: feasible when <= 0.
+  double constraint(std::span<const double> x) const override;
+
+  // The scenario with x written into its gains (for reports and sim-los).
+  Scenario scenario_at(std::span<const double> x) const;
+  LosGains<double> gains_at(std::span<const double> x) const;
+  const PreparedScenario& prepared() const { return ps_; }
+  // Objective without the penalty (for the true-constraint formulation).
+  void set_penalty_enabled(bool on);
+
+  // Least squares form for Ceres: residuals r(x) with sum r^2 = J.
+  template <class S>
+  void residuals(const S* x, std::vector<S>& out) const;
+  std::size_t residual_count() const;
+
+ private:
+  template <class S>
+  LosGains<S> gains_of_x(const S* x) const;
+
+  PreparedScenario ps_;
+  TuningBounds bounds_;
+  int threads_;
+  std::vector<double> lower_, upper_;
+  std::vector<std::string> names_;
+};
+
+template <class S>
+LosGains<S> LosTuningProblem::gains_of_x(const S* x) const {
+  const LosParams& p = ps_.scenario.los;
+  LosGains<S> g{S(p.K1), S(p.K2), S(p.lookahead_m), S(p.ilos_kappa)};
+  switch (p.law) {
+    case LosLaw::paper:
+      if (ps_.scenario.mode == Mode::coastal) {
+        g.K1 = x[0];
+        g.K2 = x[1];
+      } else {
+        g.K1 = S(bounds_.ocean_K1);
+        g.K2 = x[0];
+      }
+      break;
+    case LosLaw::lookahead: g.lookahead_m = x[0]; break;
+    case LosLaw::ilos:
+      g.lookahead_m = x[0];
+      g.kappa = x[1];
+      break;
+  }
+  return g;
+}
+
+template <class S>
+void LosTuningProblem::residuals(const S* x, std::vector<S>& out) const {
+  const NomotoPlant plant(ps_.scenario.ship);
+  simulate<S>(ps_, plant, gains_of_x(x), nullptr, &out);
+}
+
+}  // namespace guidance::opt

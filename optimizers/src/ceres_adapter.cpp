@@ -1,0 +1,100 @@
+#include "guidance/opt/ceres_adapter.hpp"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+
+#include "guidance/opt/ga.hpp"
+
+namespace guidance::opt {
+
+namespace {
+
+template <int N>
+struct Residuals {
+  const LosTuningProblem* problem;
+  Tracker* tracker;
+
+  template <class T>
+  bool operator()(const T* x, T* out) const {
+    std::vector<T> r;
+    problem->residuals<T>(x, r);
+    double J = 0.0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      out[i] = r[i];
+      const double v = value_of(r[i]);
+      J += v * v;
+    }
+    if (!std::isfinite(J)) return false;  // Ceres shrinks the step instead of using NaN
+    double xv[N];
+    for (int i = 0; i < N; ++i) xv[i] = value_of(x[i]);
+    tracker->record({xv, N}, {&J, 1}, N);
+    return true;
+  }
+};
+
+class BudgetCallback : public ceres::IterationCallback {
+ public:
+  BudgetCallback(Tracker& t, std::int64_t budget) : t_(t), budget_(budget) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    t_.iteration(s.iteration, 2.0 * s.cost);  // Ceres' cost is 0.5*sum r^2 = J/2
+    if (stop_requested().load()) return ceres::SOLVER_ABORT;
+    if (t_.evaluations() >= budget_) {
+      hit_budget = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool hit_budget = false;
+
+ private:
+  Tracker& t_;
+  std::int64_t budget_;
+};
+
+template <int N>
+OptimResult solve(const LosTuningProblem& problem, const CeresOptions& o, ProgressCallback progress) {
+  Tracker tracker(std::move(progress));
+  Rng rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
+  double x[N];
+  for (int i = 0; i < N; ++i) x[i] = rng.uniform(problem.lower()[i], problem.upper()[i]);
+
+  ceres::Problem cp;
+  auto* cost = new ceres::AutoDiffCostFunction<Residuals<N>, ceres::DYNAMIC, N>(
+      new Residuals<N>{&problem, &tracker}, static_cast<int>(problem.residual_count()));
+  cp.AddResidualBlock(cost, nullptr, x);
+  for (int i = 0; i < N; ++i) {
+    cp.SetParameterLowerBound(x, i, problem.lower()[i]);
+    cp.SetParameterUpperBound(x, i, problem.upper()[i]);
+  }
+  BudgetCallback budget(tracker, o.max_evaluations);
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  so.function_tolerance = o.function_tolerance;
+  so.gradient_tolerance = o.gradient_tolerance;
+  so.parameter_tolerance = o.parameter_tolerance;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.callbacks.push_back(&budget);
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &cp, &summary);
+  std::string termination = ceres::TerminationTypeToString(summary.termination_type);
+  if (budget.hit_budget) termination = "MAX_EVALUATIONS";
+  return tracker.finish("ceres", o.seed, termination);
+}
+
+}  // namespace
+
+OptimResult run_ceres(const LosTuningProblem& problem, const CeresOptions& o, ProgressCallback progress) {
+  switch (problem.dimension()) {
+    case 1: return solve<1>(problem, o, std::move(progress));
+    case 2: return solve<2>(problem, o, std::move(progress));
+    default: throw std::logic_error("ceres adapter: problems of dimension 1 or 2 only");
+  }
+}
+
+}  // namespace guidance::opt

@@ -1,0 +1,111 @@
+#include "guidance/opt/los_tuning_problem.hpp"
+
+#include <ceres/jet.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "guidance/config.hpp"
+
+namespace guidance::opt {
+
+namespace {
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+void check_pair(const std::string& key, double lo, double hi, double floor_excl) {
+  if (!std::isfinite(lo) || !std::isfinite(hi))
+    throw ConfigError(key, "[" + num(lo) + ", " + num(hi) + "]", "bounds must be finite numbers");
+  if (!(lo > floor_excl))
+    throw ConfigError(key, "[" + num(lo) + ", " + num(hi) + "]", "lower bound must be > " + num(floor_excl));
+  if (!(hi > lo))
+    throw ConfigError(key, "[" + num(lo) + ", " + num(hi) + "]", "bounds are empty or inverted: need lower < upper");
+}
+}  // namespace
+
+void validate(const TuningBounds& b) {
+  check_pair("tuning.bounds.K1", b.K1_min, b.K1_max, 0.0);
+  check_pair("tuning.bounds.K2", b.K2_min, b.K2_max, 0.0);
+  check_pair("tuning.bounds.lookahead_m", b.lookahead_min_m, b.lookahead_max_m, 0.0);
+  check_pair("tuning.bounds.kappa", b.kappa_min, b.kappa_max, -1e-300);
+  if (!(b.ocean_K1 > 0.0) || !std::isfinite(b.ocean_K1)) throw ConfigError("tuning.ocean_K1", num(b.ocean_K1), "must be > 0");
+}
+
+LosTuningProblem::LosTuningProblem(const Scenario& sc, const TuningBounds& b, int threads)
+    : ps_(sc), bounds_(b), threads_(threads) {
+  validate(b);
+  switch (sc.los.law) {
+    case LosLaw::paper:
+      if (sc.mode == Mode::coastal) {
+        lower_ = {b.K1_min, b.K2_min};
+        upper_ = {b.K1_max, b.K2_max};
+        names_ = {"K1", "K2"};
+      } else {
+        lower_ = {b.K2_min};
+        upper_ = {b.K2_max};
+        names_ = {"K2"};
+      }
+      break;
+    case LosLaw::lookahead:
+      lower_ = {b.lookahead_min_m};
+      upper_ = {b.lookahead_max_m};
+      names_ = {"lookahead_m"};
+      break;
+    case LosLaw::ilos:
+      lower_ = {b.lookahead_min_m, b.kappa_min};
+      upper_ = {b.lookahead_max_m, b.kappa_max};
+      names_ = {"lookahead_m", "ilos_kappa"};
+      break;
+  }
+}
+
+void LosTuningProblem::set_penalty_enabled(bool on) { ps_.scenario.criterion.penalty.enabled = on; }
+
+LosGains<double> LosTuningProblem::gains_at(std::span<const double> x) const { return gains_of_x(x.data()); }
+
+Scenario LosTuningProblem::scenario_at(std::span<const double> x) const {
+  Scenario s = ps_.scenario;
+  const LosGains<double> g = gains_at(x);
+  s.los.K1 = g.K1;
+  s.los.K2 = g.K2;
+  s.los.lookahead_m = g.lookahead_m;
+  s.los.ilos_kappa = g.kappa;
+  return s;
+}
+
+void LosTuningProblem::evaluate(std::span<const double> xs, std::span<double> J) const {
+  const std::size_t d = dimension();
+  std::vector<LosGains<double>> cands;
+  cands.reserve(J.size());
+  for (std::size_t i = 0; i < J.size(); ++i) cands.push_back(gains_of_x(xs.data() + i * d));
+  const auto r = evaluate_batch(ps_, cands, {threads_});
+  for (std::size_t i = 0; i < J.size(); ++i) J[i] = r[i].cost.J;
+}
+
+double LosTuningProblem::evaluate_gradient(std::span<const double> x, std::span<double> grad) const {
+  using Jet = ceres::Jet<double, 2>;
+  const std::size_t d = dimension();
+  Jet xj[2];
+  for (std::size_t i = 0; i < d; ++i) xj[i] = Jet(x[i], static_cast<int>(i));
+  const NomotoPlant plant(ps_.scenario.ship);
+  const RunResult<Jet> r = simulate<Jet>(ps_, plant, gains_of_x(xj));
+  for (std::size_t i = 0; i < d; ++i) grad[i] = r.cost.J.v[static_cast<int>(i)];
+  if (r.metrics.diverged)
+    for (std::size_t i = 0; i < d; ++i) grad[i] = 0.0;
+  return r.cost.J.a;
+}
+
+double LosTuningProblem::constraint(std::span<const double> x) const {
+  const NomotoPlant plant(ps_.scenario.ship);
+  const RunResult<double> r = simulate<double>(ps_, plant, gains_at(x));
+  if (r.metrics.diverged) return 1e6;
+  return r.metrics.max_abs_cross_track_after_settling_m - ps_.scenario.criterion.penalty.corridor_m;
+}
+
+std::size_t LosTuningProblem::residual_count() const {
+  return static_cast<std::size_t>(ps_.steps) * (ps_.scenario.criterion.penalty.enabled ? 3 : 2);
+}
+
+}  // namespace guidance::opt
