@@ -7,3 +7,8 @@ add_executable(sim-los sim_los_main.cpp)
 target_link_libraries(sim-los PRIVATE guidance_apps_common CLI11::CLI11)
 target_compile_options(sim-los PRIVATE -Wall -Wextra)
 install(TARGETS sim-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(tune-los tune_los_main.cpp)
+target_link_libraries(tune-los PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)
+target_compile_options(tune-los PRIVATE -Wall -Wextra)
+install(TARGETS tune-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -46,3 +46,18 @@ criterion:
 simulation:
   dt_s: 0.1              # RK4 step; guidance and autopilot once per step, rudder held over it
   horizon_s: 1500.0      # T_H
+
+tuning:                  # tune-los: the search box and the paper's GA (its budget is every optimiser's budget)
+  bounds:
+    K1: [0.1, 30.0]      # coastal mode tunes K1 and K2
+    K2: [1.0, 100.0]     # [s]; ocean mode tunes K2 with K1 fixed at ocean_K1
+    ocean_K1: 1.0
+    lookahead_m: [20.0, 2000.0]   # when the law is lookahead or ilos
+    kappa: [0.0, 2.0]    # ilos integral gain
+  ga:
+    population: 50
+    generations: 50      # after the initial population: 50 + 50*48 = 2450 simulations
+    crossover_prob: 0.9  # per pair, arithmetic crossover
+    mutation_prob: 0.02  # per gene, uniform reset
+    elites: 2
+    scaling: rank        # roulette fitness: rank (default), window, inverse

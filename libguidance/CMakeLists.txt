@@ -4,7 +4,8 @@ set(GUIDANCE_EMBEDDED_FILES
   ocean=${PROJECT_SOURCE_DIR}/configs/ocean.yaml
   peer-benchmark=${PROJECT_SOURCE_DIR}/configs/peer-benchmark.yaml
   ships/mariner=${PROJECT_SOURCE_DIR}/configs/ships/mariner.yaml
-  plots/sim-los=${PROJECT_SOURCE_DIR}/plots/sim-los.gp)
+  plots/sim-los=${PROJECT_SOURCE_DIR}/plots/sim-los.gp
+  plots/convergence=${PROJECT_SOURCE_DIR}/plots/convergence.gp)
 set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_configs.cpp)
 set(embedded_deps)
 foreach(pair IN LISTS GUIDANCE_EMBEDDED_FILES)
@@ -25,6 +26,7 @@ add_library(guidance
   src/json_io.cpp
   src/batch.cpp
   src/run_report.cpp
+  src/gain_export.cpp
   ${embedded_cpp})
 add_library(guidance::guidance ALIAS guidance)
 target_include_directories(guidance PUBLIC

@@ -178,10 +178,62 @@ void apply_route(Route& route, const YAML::Node& n, const std::string& source) {
   route.waypoints = pts;
 }
 
+// [lower, upper] pairs.
+void pair(const Section& s, const std::string& k, double& lo, double& hi) {
+  if (!s.has(k)) return;
+  const YAML::Node n = s.node(k);
+  if (!n.IsSequence() || n.size() != 2) throw ConfigError(s.key(k), show(n), "must be a [lower, upper] pair", s.source());
+  double v[2];
+  for (int i = 0; i < 2; ++i) {
+    try {
+      v[i] = n[i].as<double>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(s.key(k), show(n), "must hold two numbers", s.source());
+    }
+    if (!std::isfinite(v[i])) throw ConfigError(s.key(k), show(n), "must hold two finite numbers", s.source());
+  }
+  lo = v[0];
+  hi = v[1];
+}
+
+void integer(const Section& s, const std::string& k, int& out) {
+  double v = out;
+  s.number(k, v);
+  if (v != std::floor(v) || std::abs(v) > 1e9) throw ConfigError(s.key(k), show(v), "must be a whole number", s.source());
+  out = static_cast<int>(v);
+}
+
+void apply_tuning(TuningSettings& t, const YAML::Node& n, const std::string& source) {
+  const Section s(n, "tuning", source, {"bounds", "ga"});
+  if (s.has("bounds")) {
+    const Section b(s.node("bounds"), "tuning.bounds", source, {"K1", "K2", "lookahead_m", "kappa", "ocean_K1"});
+    pair(b, "K1", t.bounds.K1_min, t.bounds.K1_max);
+    pair(b, "K2", t.bounds.K2_min, t.bounds.K2_max);
+    pair(b, "lookahead_m", t.bounds.lookahead_min_m, t.bounds.lookahead_max_m);
+    pair(b, "kappa", t.bounds.kappa_min, t.bounds.kappa_max);
+    b.number("ocean_K1", t.bounds.ocean_K1);
+  }
+  if (s.has("ga")) {
+    const Section g(s.node("ga"), "tuning.ga", source,
+                    {"population", "generations", "crossover_prob", "mutation_prob", "elites", "scaling"});
+    integer(g, "population", t.ga.population);
+    integer(g, "generations", t.ga.generations);
+    g.number("crossover_prob", t.ga.crossover_prob);
+    g.number("mutation_prob", t.ga.mutation_prob);
+    integer(g, "elites", t.ga.elites);
+    if (g.has("scaling")) {
+      const std::string v = g.text("scaling");
+      if (v != "rank" && v != "window" && v != "inverse")
+        throw ConfigError("tuning.ga.scaling", v, "allowed: rank, window, inverse", source);
+      t.ga.scaling = v;
+    }
+  }
+}
+
 void apply_document(Scenario& sc, const YAML::Node& root, const std::string& source) {
   if (!root || root.IsNull()) return;  // an empty file changes nothing
   const Section top(root, "", source,
-                    {"name", "mode", "ship", "current", "route", "initial", "guidance", "autopilot", "criterion", "simulation"});
+                    {"name", "mode", "ship", "current", "route", "initial", "guidance", "autopilot", "criterion", "simulation", "tuning"});
   if (top.has("name")) sc.name = top.text("name");
   if (top.has("mode")) {
     const std::string m = top.text("mode");
@@ -242,6 +294,7 @@ void apply_document(Scenario& sc, const YAML::Node& root, const std::string& sou
       p.choice<PenaltyForm>("form", sc.criterion.penalty.form, {{"quadratic", PenaltyForm::quadratic}, {"linear", PenaltyForm::linear}});
     }
   }
+  if (top.has("tuning")) apply_tuning(sc.tuning, top.node("tuning"), source);
   if (top.has("simulation")) {
     const Section s(top.node("simulation"), "simulation", source, {"dt_s", "horizon_s"});
     s.number("dt_s", sc.simulation.dt_s);
@@ -254,7 +307,23 @@ void must(bool ok, const std::string& key, double value, const std::string& allo
   if (!ok) throw ConfigError(key, show(value), allowed);
 }
 
+void check_bounds(const std::string& key, double lo, double hi, double floor_excl) {
+  const std::string v = "[" + show(lo) + ", " + show(hi) + "]";
+  if (!std::isfinite(lo) || !std::isfinite(hi)) throw ConfigError(key, v, "bounds must be finite numbers");
+  if (!(lo > floor_excl)) throw ConfigError(key, v, "lower bound must be > " + show(floor_excl));
+  if (!(hi > lo)) throw ConfigError(key, v, "bounds are empty or inverted: need lower < upper");
+}
+
 }  // namespace
+
+void validate(const TuningBounds& b) {
+  check_bounds("tuning.bounds.K1", b.K1_min, b.K1_max, 0.0);
+  check_bounds("tuning.bounds.K2", b.K2_min, b.K2_max, 0.0);
+  check_bounds("tuning.bounds.lookahead_m", b.lookahead_min_m, b.lookahead_max_m, 0.0);
+  if (!(b.kappa_min >= 0.0)) throw ConfigError("tuning.bounds.kappa", show(b.kappa_min), "lower bound must be >= 0");
+  check_bounds("tuning.bounds.kappa", b.kappa_min, b.kappa_max, -1.0);
+  if (!(b.ocean_K1 > 0.0) || !std::isfinite(b.ocean_K1)) throw ConfigError("tuning.bounds.ocean_K1", show(b.ocean_K1), "must be > 0");
+}
 
 std::optional<Mode> parse_mode(const std::string& s) {
   if (s == "coastal") return Mode::coastal;
@@ -337,6 +406,7 @@ void validate(const Scenario& s) {
   must(s.criterion.penalty.corridor_m > 0.0, "criterion.penalty.corridor_m", s.criterion.penalty.corridor_m, "must be > 0 [m]");
   must(s.criterion.penalty.weight >= 0.0, "criterion.penalty.weight", s.criterion.penalty.weight, "must be >= 0");
   must(s.criterion.penalty.scale > 0.0, "criterion.penalty.scale", s.criterion.penalty.scale, "must be > 0");
+  validate(s.tuning.bounds);
   const double dt = s.simulation.dt_s;
   const double h = s.simulation.horizon_s;
   must(dt > 0.0 && dt <= 10.0, "simulation.dt_s", dt, "must be in (0, 10] [s]");
@@ -387,6 +457,20 @@ nlohmann::json to_json(const Scenario& s) {
           {"scale", s.criterion.penalty.scale},
           {"form", to_string(s.criterion.penalty.form)}}}}},
       {"simulation", {{"dt_s", s.simulation.dt_s}, {"horizon_s", s.simulation.horizon_s}}},
+      {"tuning",
+       {{"bounds",
+         {{"K1", {s.tuning.bounds.K1_min, s.tuning.bounds.K1_max}},
+          {"K2", {s.tuning.bounds.K2_min, s.tuning.bounds.K2_max}},
+          {"lookahead_m", {s.tuning.bounds.lookahead_min_m, s.tuning.bounds.lookahead_max_m}},
+          {"kappa", {s.tuning.bounds.kappa_min, s.tuning.bounds.kappa_max}},
+          {"ocean_K1", s.tuning.bounds.ocean_K1}}},
+        {"ga",
+         {{"population", s.tuning.ga.population},
+          {"generations", s.tuning.ga.generations},
+          {"crossover_prob", s.tuning.ga.crossover_prob},
+          {"mutation_prob", s.tuning.ga.mutation_prob},
+          {"elites", s.tuning.ga.elites},
+          {"scaling", s.tuning.ga.scaling}}}}},
   };
 }
 

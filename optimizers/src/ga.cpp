@@ -19,16 +19,16 @@ std::string num(double v) {
 }  // namespace
 
 void validate(const GaOptions& o) {
-  if (o.population < 2) throw ConfigError("ga.population", std::to_string(o.population), "must be >= 2");
-  if (o.generations < 0) throw ConfigError("ga.generations", std::to_string(o.generations), "must be >= 0");
+  if (o.population < 2) throw ConfigError("tuning.ga.population", std::to_string(o.population), "must be >= 2");
+  if (o.generations < 0) throw ConfigError("tuning.ga.generations", std::to_string(o.generations), "must be >= 0");
   if (!(o.crossover_prob >= 0.0 && o.crossover_prob <= 1.0))
-    throw ConfigError("ga.crossover_prob", num(o.crossover_prob), "must be in [0, 1] (per pair)");
+    throw ConfigError("tuning.ga.crossover_prob", num(o.crossover_prob), "must be in [0, 1] (per pair)");
   if (!(o.mutation_prob >= 0.0 && o.mutation_prob <= 1.0))
-    throw ConfigError("ga.mutation_prob", num(o.mutation_prob), "must be in [0, 1] (per gene)");
+    throw ConfigError("tuning.ga.mutation_prob", num(o.mutation_prob), "must be in [0, 1] (per gene)");
   if (o.elites < 0 || o.elites >= o.population)
-    throw ConfigError("ga.elites", std::to_string(o.elites), "must be in [0, population-1]");
+    throw ConfigError("tuning.ga.elites", std::to_string(o.elites), "must be in [0, population-1]");
   if (!(o.rank_pressure >= 1.0 && o.rank_pressure <= 2.0))
-    throw ConfigError("ga.rank_pressure", num(o.rank_pressure), "must be in [1, 2]");
+    throw ConfigError("tuning.ga.rank_pressure", num(o.rank_pressure), "must be in [1, 2]");
 }
 
 std::vector<double> roulette_fitness(std::span<const double> J, FitnessScaling s, double pressure) {

@@ -9,30 +9,6 @@
 
 namespace guidance::opt {
 
-namespace {
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-void check_pair(const std::string& key, double lo, double hi, double floor_excl) {
-  if (!std::isfinite(lo) || !std::isfinite(hi))
-    throw ConfigError(key, "[" + num(lo) + ", " + num(hi) + "]", "bounds must be finite numbers");
-  if (!(lo > floor_excl))
-    throw ConfigError(key, "[" + num(lo) + ", " + num(hi) + "]", "lower bound must be > " + num(floor_excl));
-  if (!(hi > lo))
-    throw ConfigError(key, "[" + num(lo) + ", " + num(hi) + "]", "bounds are empty or inverted: need lower < upper");
-}
-}  // namespace
-
-void validate(const TuningBounds& b) {
-  check_pair("tuning.bounds.K1", b.K1_min, b.K1_max, 0.0);
-  check_pair("tuning.bounds.K2", b.K2_min, b.K2_max, 0.0);
-  check_pair("tuning.bounds.lookahead_m", b.lookahead_min_m, b.lookahead_max_m, 0.0);
-  check_pair("tuning.bounds.kappa", b.kappa_min, b.kappa_max, -1e-300);
-  if (!(b.ocean_K1 > 0.0) || !std::isfinite(b.ocean_K1)) throw ConfigError("tuning.ocean_K1", num(b.ocean_K1), "must be > 0");
-}
-
 LosTuningProblem::LosTuningProblem(const Scenario& sc, const TuningBounds& b, int threads)
     : ps_(sc), bounds_(b), threads_(threads) {
   validate(b);

@@ -54,6 +54,9 @@ void set_mode(Scenario& s, Mode m);
 // Checks every value against its allowed range; throws ConfigError.
 void validate(const Scenario& s);
 
+// Rejects empty, inverted or non-finite tuning bounds; throws ConfigError.
+void validate(const TuningBounds& b);
+
 // The fully resolved scenario, in config units (degrees where the YAML uses degrees).
 nlohmann::json to_json(const Scenario& s);
 

@@ -12,6 +12,7 @@
 #include "guidance/pd_autopilot.hpp"
 #include "guidance/route.hpp"
 #include "guidance/ship.hpp"
+#include "guidance/tuning_settings.hpp"
 
 namespace guidance {
 
@@ -36,6 +37,7 @@ struct Scenario {
   PdGains autopilot;                // heading autopilot
   CriterionOptions criterion;       // Koyama weights, penalty, settling time
   SimulationOptions simulation;     // step and horizon
+  TuningSettings tuning;            // search box and GA settings for tune-los
 
   std::int64_t steps() const { return std::llround(simulation.horizon_s / simulation.dt_s); }
 };

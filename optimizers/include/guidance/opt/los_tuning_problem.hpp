@@ -6,21 +6,16 @@
 #include <memory>
 
 #include "guidance/batch.hpp"
+#include "guidance/config.hpp"
 #include "guidance/opt/problem.hpp"
 #include "guidance/scenario.hpp"
 
 namespace guidance::opt {
 
-struct TuningBounds {
-  double K1_min = 0.1, K1_max = 30.0;        // paper law, coastal [-]
-  double K2_min = 1.0, K2_max = 100.0;       // paper law [s]
-  double lookahead_min_m = 20.0, lookahead_max_m = 2000.0;  // lookahead and ilos laws [m]
-  double kappa_min = 0.0, kappa_max = 2.0;   // ilos [-]
-  double ocean_K1 = 1.0;                     // K1 held fixed in ocean mode
-};
+using guidance::TuningBounds;
 
-// Rejects empty or inverted bounds with the key, the values and the rule.
-void validate(const TuningBounds& b);
+
+using guidance::validate;  // validate(const TuningBounds&) lives with the config
 
 class LosTuningProblem : public BoxProblem {
  public:

@@ -1,0 +1,36 @@
+// What a tuner may change and how hard it may search: part of a scenario's config
+// (`tuning:` section) so a tuning run is reproducible from one file.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace guidance {
+
+struct TuningBounds {
+  double K1_min = 0.1, K1_max = 30.0;        // paper law, coastal mode [-]
+  double K2_min = 1.0, K2_max = 100.0;       // paper law [s]
+  double lookahead_min_m = 20.0, lookahead_max_m = 2000.0;  // lookahead and ilos laws [m]
+  double kappa_min = 0.0, kappa_max = 2.0;   // ilos integral gain [-]
+  double ocean_K1 = 1.0;                     // K1 held fixed in ocean mode (seed 001)
+};
+
+struct GaSettings {
+  int population = 50;           // individuals per generation
+  int generations = 50;          // offspring generations after the initial population
+  double crossover_prob = 0.9;   // per parent pair
+  double mutation_prob = 0.02;   // per gene
+  int elites = 2;                // copied unchanged
+  std::string scaling = "rank";  // roulette fitness: rank, window or inverse
+};
+
+struct TuningSettings {
+  TuningBounds bounds;           // the search box
+  GaSettings ga;                 // the paper's GA; its budget is every optimiser's budget
+  // Simulations each optimiser may spend: population + generations*(population - elites).
+  std::int64_t budget() const {
+    return static_cast<std::int64_t>(ga.population) + static_cast<std::int64_t>(ga.generations) * (ga.population - ga.elites);
+  }
+};
+
+}  // namespace guidance

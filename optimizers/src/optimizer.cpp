@@ -1,0 +1,63 @@
+#include "guidance/opt/optimizer.hpp"
+
+#include "guidance/config.hpp"
+#include "guidance/opt/ceres_adapter.hpp"
+#include "guidance/opt/ga.hpp"
+#include "guidance/opt/nlopt_adapter.hpp"
+
+namespace guidance::opt {
+
+namespace {
+GaOptions ga_options(const TuningSettings& t, std::uint64_t seed) {
+  GaOptions o;
+  o.population = t.ga.population;
+  o.generations = t.ga.generations;
+  o.crossover_prob = t.ga.crossover_prob;
+  o.mutation_prob = t.ga.mutation_prob;
+  o.elites = t.ga.elites;
+  o.scaling = t.ga.scaling == "window" ? FitnessScaling::window : t.ga.scaling == "inverse" ? FitnessScaling::inverse : FitnessScaling::rank;
+  o.seed = seed;
+  return o;
+}
+NloptOptions nlopt_options(const RunRequest& r, const TuningSettings& t) {
+  NloptOptions o;
+  o.algorithm = r.optimizer.substr(6);
+  o.max_evaluations = t.budget();
+  o.seed = r.seed;
+  o.corridor_constraint = r.corridor_constraint;
+  return o;
+}
+}  // namespace
+
+void validate(const RunRequest& r, const LosTuningProblem& p) {
+  const std::string allowed = "allowed: ga, ceres, nlopt:NAME (e.g. nlopt:LN_SBPLX, nlopt:LN_BOBYQA, nlopt:GN_DIRECT_L, nlopt:G_MLSL_LDS, nlopt:LD_MMA)";
+  if (r.optimizer == "ga" || r.optimizer == "ceres") {
+    if (r.corridor_constraint)
+      throw ConfigError("optimizer", r.optimizer, "the corridor constraint needs an NLopt algorithm that takes constraints, e.g. nlopt:LN_COBYLA");
+    return;
+  }
+  if (r.optimizer.starts_with("nlopt:")) {
+    validate(nlopt_options(r, TuningSettings{}), p);
+    return;
+  }
+  throw ConfigError("optimizer", r.optimizer, allowed);
+}
+
+OptimResult run_optimizer(LosTuningProblem& problem, const TuningSettings& t, const RunRequest& r, ProgressCallback progress) {
+  validate(r, problem);
+  if (r.optimizer == "ga") {
+    const GaOptions o = ga_options(t, r.seed);
+    validate(o);
+    return run_ga(problem, o, std::move(progress));
+  }
+  if (r.optimizer == "ceres") {
+    CeresOptions o;
+    o.max_evaluations = t.budget();
+    o.seed = r.seed;
+    return run_ceres(problem, o, std::move(progress));
+  }
+  if (r.corridor_constraint) problem.set_penalty_enabled(false);
+  return run_nlopt(problem, nlopt_options(r, t), std::move(progress));
+}
+
+}  // namespace guidance::opt
