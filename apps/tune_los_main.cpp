@@ -137,17 +137,25 @@ int main(int argc, char** argv) {
       // box's own extremes K2_min*u/K1_max or K2_max*u/K1_min.
       const TuningBounds& b = sc.tuning.bounds;
       const double d = lookahead_distance(best.los, u), dmin = b.K2_min * u / b.K1_max, dmax = b.K2_max * u / b.K1_min;
-      if (d <= dmin * (1 + 1e-6) || d >= dmax * (1 - 1e-6))
-        warnings.push_back("the optimum sits on a bound: Delta = " + std::to_string(d) + " m, the box allows [" +
+      if (d <= dmin * (1 + 5e-3) || d >= dmax * (1 - 5e-3))
+        warnings.push_back("the optimum sits on or next to a bound: Delta = " + std::to_string(d) + " m, the box allows [" +
                            std::to_string(dmin) + ", " + std::to_string(dmax) + "] m; widen tuning.bounds to see past it");
     }
     for (std::size_t i = 0; i < res.x.size() && !ray; ++i) {
       const double lo = problem.lower()[i], hi = problem.upper()[i], span = hi - lo;
-      if (res.x[i] - lo <= 1e-6 * span || hi - res.x[i] <= 1e-6 * span)
-        warnings.push_back("the optimum sits on a bound: " + names[i] + " = " + std::to_string(res.x[i]) + " (bounds [" +
+      // Within 0.5 % of the span: a GA rarely lands exactly on the bound it is pressing against.
+      if (res.x[i] - lo <= 5e-3 * span || hi - res.x[i] <= 5e-3 * span)
+        warnings.push_back("the optimum sits on or next to a bound: " + names[i] + " = " + std::to_string(res.x[i]) + " (bounds [" +
                            std::to_string(lo) + ", " + std::to_string(hi) + "]); widen tuning.bounds to see past it");
     }
     if (run.metrics.diverged) warnings.push_back("the best run diverged");
+    double constraint_m = 0.0;
+    if (f.corridor_constraint) {
+      constraint_m = problem.constraint(res.x);
+      if (constraint_m > 1e-3)
+        warnings.push_back("the corridor constraint is violated at the answer by " + std::to_string(constraint_m) +
+                           " m: no feasible point was found (is the corridor reachable after the settling time?)");
+    }
 
     nlohmann::json doc;
     doc["tool"] = "tune-los";
@@ -173,6 +181,10 @@ int main(int argc, char** argv) {
     doc["termination"] = res.termination;
     doc["interrupted"] = res.interrupted;
     doc["corridor_constraint"] = f.corridor_constraint;
+    if (f.corridor_constraint) {
+      doc["constraint_excess_m"] = constraint_m;  // max |Pe| after settling minus corridor; <= 0 is feasible
+      doc["constraint_satisfied"] = constraint_m <= 1e-3;
+    }
     doc["run"] = run_summary(best, run);
     doc["paper_gains"] = {{"K1", with_paper_gains(sc).los.K1}, {"K2", with_paper_gains(sc).los.K2},
                           {"lookahead_m", lookahead_distance(with_paper_gains(sc).los, u)}, {"J", paper.cost.J},

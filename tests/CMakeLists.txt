@@ -4,7 +4,8 @@ set(GUIDANCE_UNIT_TESTS
   test_config.cpp
   test_steady_state.cpp
   test_dynamics.cpp
-  test_batch.cpp)
+  test_batch.cpp
+  test_optimizers.cpp)
 if(GUIDANCE_WITH_CERES)
   list(APPEND GUIDANCE_UNIT_TESTS test_degeneracy_and_jet.cpp)  # needs ceres/jet.h
 endif()
@@ -15,7 +16,7 @@ foreach(t IN LISTS GUIDANCE_UNIT_TESTS)
   endif()
 endforeach()
 add_executable(guidance_tests main.cpp ${existing_tests})
-target_link_libraries(guidance_tests PRIVATE guidance::guidance Catch2::Catch2)
+target_link_libraries(guidance_tests PRIVATE guidance::guidance guidance::optimizers Catch2::Catch2)
 if(GUIDANCE_WITH_CERES)
   target_link_libraries(guidance_tests PRIVATE Ceres::ceres)
 endif()
