@@ -12,3 +12,6 @@ add_executable(tune-los tune_los_main.cpp)
 target_link_libraries(tune-los PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)
 target_compile_options(tune-los PRIVATE -Wall -Wextra)
 install(TARGETS tune-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(los-report los_report_main.cpp)
+target_link_libraries(los-report PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)

@@ -29,15 +29,24 @@ void write(const fs::path& p, const std::string& text) {
 
 void render_plot(const std::string& script, const std::string& csv_text, const std::string& png_path,
                  const std::map<std::string, std::string>& vars) {
+  render_plot_files(script, {{"csv", csv_text}}, png_path, vars);
+}
+
+void render_plot_files(const std::string& script, const std::map<std::string, std::string>& data,
+                       const std::string& png_path, const std::map<std::string, std::string>& vars) {
   const auto text = embedded_config_text(script);
   if (!text) throw OutputError("no embedded plot script '" + script + "'");
   check_writable(png_path);
   const fs::path dir = fs::temp_directory_path() / ("guidance-plot-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path gp = dir / "plot.gp", csv = dir / "data.csv", png = dir / "out.png";
+  const fs::path gp = dir / "plot.gp", png = dir / "out.png";
   write(gp, *text);
-  write(csv, csv_text);
-  std::string expr = "csv='" + csv.string() + "'; out='" + png.string() + "'";
+  std::string expr = "out='" + png.string() + "'";
+  for (const auto& [name, csv_text] : data) {
+    const fs::path csv = dir / (name + ".csv");
+    write(csv, csv_text);
+    expr += "; " + name + "='" + csv.string() + "'";
+  }
   for (const auto& [k, v] : vars) expr += "; " + k + "=" + v;
   const std::string cmd = "gnuplot -e " + quote_shell(expr) + " " + quote_shell(gp.string()) + " 2>" +
                           quote_shell((dir / "err.txt").string());

@@ -12,4 +12,8 @@ namespace guidance::apps {
 void render_plot(const std::string& script, const std::string& csv_text, const std::string& png_path,
                  const std::map<std::string, std::string>& vars = {});
 
+// Several data files: data maps a gnuplot variable name (f1, f2...) to CSV text.
+void render_plot_files(const std::string& script, const std::map<std::string, std::string>& data,
+                       const std::string& png_path, const std::map<std::string, std::string>& vars = {});
+
 }  // namespace guidance::apps

@@ -5,7 +5,9 @@ set(GUIDANCE_EMBEDDED_FILES
   peer-benchmark=${PROJECT_SOURCE_DIR}/configs/peer-benchmark.yaml
   ships/mariner=${PROJECT_SOURCE_DIR}/configs/ships/mariner.yaml
   plots/sim-los=${PROJECT_SOURCE_DIR}/plots/sim-los.gp
-  plots/convergence=${PROJECT_SOURCE_DIR}/plots/convergence.gp)
+  plots/convergence=${PROJECT_SOURCE_DIR}/plots/convergence.gp
+  plots/compare-runs=${PROJECT_SOURCE_DIR}/plots/compare-runs.gp
+  plots/tradeoff=${PROJECT_SOURCE_DIR}/plots/tradeoff.gp)
 set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_configs.cpp)
 set(embedded_deps)
 foreach(pair IN LISTS GUIDANCE_EMBEDDED_FILES)

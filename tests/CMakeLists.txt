@@ -31,6 +31,8 @@ endforeach()
 
 if(GUIDANCE_BUILD_APPS)
   add_test(NAME cli.sim-los COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_los_cli_test.sh $<TARGET_FILE:sim-los>)
+  add_test(NAME cli.tune-los COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/tune_los_cli_test.sh
+    $<TARGET_FILE:tune-los> $<TARGET_FILE:sim-los> ${PROJECT_SOURCE_DIR})
 endif()
 
 # find_package(guidance) from an installed tree (needs the library built first).

@@ -131,3 +131,16 @@ TEST_CASE("unreadable and malformed files are input errors", "[config][bad-input
   std::remove(path.c_str());
   CHECK_THROWS_WITH(from_yaml("ship: titanic\n"), Contains("unknown ship") && Contains("mariner"));
 }
+
+#include "guidance/gain_export.hpp"
+
+TEST_CASE("exported floats always carry a decimal point and read back exactly", "[export]") {
+  for (double v : {60.0, 14.0, 1.0, 0.0, -3.0, 2.5e-5, 3e-5, 0.185, 1e20, 127.11455986320482, 0.040491638646268}) {
+    const std::string s = float_literal(v);
+    INFO(v << " -> " << s);
+    CHECK(s.find('.') != std::string::npos);
+    CHECK(std::strtod(s.c_str(), nullptr) == v);
+  }
+  CHECK(float_literal(60.0) == "60.0");
+  CHECK(float_literal(0.02) == "0.02");
+}

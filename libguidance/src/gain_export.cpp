@@ -16,7 +16,9 @@ std::string float_literal(double v) {
   char buf[64];
   for (int p = 1; p <= 17; ++p) {
     std::snprintf(buf, sizeof buf, "%.*g", p, v);
-    if (std::strtod(buf, nullptr) == v) break;
+    const bool exponent = std::string(buf).find_first_of("eE") != std::string::npos;
+    const bool plain_range = std::abs(v) >= 1e-4 && std::abs(v) < 1e15;
+    if (std::strtod(buf, nullptr) == v && !(exponent && plain_range)) break;  // 60.0, not 6.0e+01
   }
   std::string s(buf);
   if (s.find_first_of(".") == std::string::npos) {

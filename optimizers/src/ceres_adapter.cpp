@@ -3,6 +3,8 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "guidance/opt/ga.hpp"
 
@@ -52,13 +54,9 @@ class BudgetCallback : public ceres::IterationCallback {
   std::int64_t budget_;
 };
 
+// One trust-region solve from x; returns Ceres' termination text.
 template <int N>
-OptimResult solve(const LosTuningProblem& problem, const CeresOptions& o, ProgressCallback progress) {
-  Tracker tracker(std::move(progress));
-  Rng rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
-  double x[N];
-  for (int i = 0; i < N; ++i) x[i] = rng.uniform(problem.lower()[i], problem.upper()[i]);
-
+std::string solve_once(const LosTuningProblem& problem, const CeresOptions& o, Tracker& tracker, double* x) {
   ceres::Problem cp;
   auto* cost = new ceres::AutoDiffCostFunction<Residuals<N>, ceres::DYNAMIC, N>(
       new Residuals<N>{&problem, &tracker}, static_cast<int>(problem.residual_count()));
@@ -82,9 +80,29 @@ OptimResult solve(const LosTuningProblem& problem, const CeresOptions& o, Progre
   so.callbacks.push_back(&budget);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &cp, &summary);
-  std::string termination = ceres::TerminationTypeToString(summary.termination_type);
-  if (budget.hit_budget) termination = "MAX_EVALUATIONS";
-  return tracker.finish("ceres", o.seed, termination);
+  if (std::getenv("GUIDANCE_CERES_DEBUG")) std::fprintf(stderr, "%s\n", summary.FullReport().c_str());
+  if (budget.hit_budget) return "MAX_EVALUATIONS";
+  return ceres::TerminationTypeToString(summary.termination_type);
+}
+
+// Levenberg-Marquardt from seeded random starts until the budget is spent. One
+// start is not enough here: the steering gear's saturation and rate limit put
+// kinks in J, and the trust region collapses on them short of the optimum.
+template <int N>
+OptimResult solve(const LosTuningProblem& problem, const CeresOptions& o, ProgressCallback progress) {
+  Tracker tracker(std::move(progress));
+  Rng rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
+  std::string termination;
+  int starts = 0;
+  while (tracker.evaluations() < o.max_evaluations && !stop_requested().load() && starts < o.max_starts) {
+    double x[N];
+    for (int i = 0; i < N; ++i) x[i] = rng.uniform(problem.lower()[i], problem.upper()[i]);
+    termination = solve_once<N>(problem, o, tracker, x);
+    ++starts;
+  }
+  OptimResult r = tracker.finish("ceres", o.seed, termination);
+  r.termination += " after " + std::to_string(starts) + (starts == 1 ? " start" : " starts");
+  return r;
 }
 
 }  // namespace

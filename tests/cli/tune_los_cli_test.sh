@@ -11,7 +11,7 @@ sim=$(realpath "$2")
 src=$(realpath "$3")
 work=$(mktemp -d)
 bgpid=""
-trap '[ -n "$bgpid" ] && kill "$bgpid" 2>/dev/null; rm -rf "$work"' EXIT
+trap '[ -n "$bgpid" ] && kill -KILL -- "-$bgpid" 2>/dev/null; rm -rf "$work"' EXIT
 cd "$work"
 pass=0 fail=0
 start_s=$(date +%s)
@@ -279,14 +279,18 @@ check "COBYLA + corridor: optimizer named" grep -q '^  "optimizer": "nlopt:LN_CO
 
 # i. Ctrl-C: exit 130, the best so far written whole, flagged interrupted.
 printf '%s\ntuning: {ga: {population: 50, generations: 100000}}\n' "$small" > big.yaml
+# set -m: its own process group with SIGINT at its default disposition, as in a terminal's foreground job
+# (a plain & in a script starts it with SIGINT ignored).
+set -m
 "$bin" --config big.yaml --out oint --quiet >int_out.txt 2>int_err.txt &
 bgpid=$!
+set +m
 sleep 1
 kill -INT "$bgpid"
 for _ in $(seq 1 100); do kill -0 "$bgpid" 2>/dev/null || break; sleep 0.1; done  # at most 10 s
 if kill -0 "$bgpid" 2>/dev/null; then
   echo "FAIL: tune-los still running 10 s after SIGINT; killing it" >&2
-  kill -KILL "$bgpid" 2>/dev/null
+  kill -KILL -- "-$bgpid" 2>/dev/null
 fi
 wait "$bgpid"
 code=$?

@@ -19,7 +19,8 @@ struct CeresOptions {
   double function_tolerance = 1e-14;    // |d cost| / cost
   double gradient_tolerance = 1e-16;
   double parameter_tolerance = 1e-12;
-  std::uint64_t seed = 1;               // random start point in the box
+  int max_starts = 1000;                // seeded random restarts while budget remains
+  std::uint64_t seed = 1;               // random start points in the box
 };
 
 OptimResult run_ceres(const LosTuningProblem& problem, const CeresOptions& options, ProgressCallback progress = {});
