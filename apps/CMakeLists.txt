@@ -15,3 +15,10 @@ install(TARGETS tune-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(los-report los_report_main.cpp)
 target_link_libraries(los-report PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)
+
+add_executable(bench-los bench_los_main.cpp)
+target_link_libraries(bench-los PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)
+
+add_executable(landscape-los landscape_los_main.cpp)
+target_link_libraries(landscape-los PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)
+install(TARGETS landscape-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

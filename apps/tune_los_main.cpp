@@ -175,6 +175,9 @@ int main(int argc, char** argv) {
     doc["J_optimizer"] = res.J;
     doc["J_koyama"] = run.cost.J_koyama;
     doc["penalty"] = run.cost.penalty;
+    nlohmann::json parts = nlohmann::json::object();
+    for (const auto& [k, v] : res.breakdown) parts[k] = v;
+    doc["breakdown"] = parts;  // of the objective the optimiser saw (penalty off under --corridor-constraint)
     doc["evaluations"] = res.evaluations;
     doc["budget"] = sc.tuning.budget();
     doc["wall_s"] = res.wall_s;

@@ -7,7 +7,8 @@ set(GUIDANCE_EMBEDDED_FILES
   plots/sim-los=${PROJECT_SOURCE_DIR}/plots/sim-los.gp
   plots/convergence=${PROJECT_SOURCE_DIR}/plots/convergence.gp
   plots/compare-runs=${PROJECT_SOURCE_DIR}/plots/compare-runs.gp
-  plots/tradeoff=${PROJECT_SOURCE_DIR}/plots/tradeoff.gp)
+  plots/tradeoff=${PROJECT_SOURCE_DIR}/plots/tradeoff.gp
+  plots/landscape=${PROJECT_SOURCE_DIR}/plots/landscape.gp)
 set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_configs.cpp)
 set(embedded_deps)
 foreach(pair IN LISTS GUIDANCE_EMBEDDED_FILES)
@@ -31,6 +32,17 @@ add_library(guidance
   src/gain_export.cpp
   ${embedded_cpp})
 add_library(guidance::guidance ALIAS guidance)
+
+# The AVX2 batch kernel: its own unit with -mavx2 -mfma, called after a run-time
+# CPU check; vector sin/atan from glibc's libmvec (part of libc6, no extra package).
+if(GUIDANCE_SIMD)
+  target_sources(guidance PRIVATE src/simd/batch_avx2.cpp)
+  set_source_files_properties(src/simd/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_compile_definitions(guidance PRIVATE GUIDANCE_SIMD=1)
+  target_link_libraries(guidance PUBLIC mvec)
+else()
+  target_compile_definitions(guidance PRIVATE GUIDANCE_SIMD=0)
+endif()
 target_include_directories(guidance PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/include>

@@ -5,7 +5,8 @@ set(GUIDANCE_UNIT_TESTS
   test_steady_state.cpp
   test_dynamics.cpp
   test_batch.cpp
-  test_optimizers.cpp)
+  test_optimizers.cpp
+  test_route.cpp)
 if(GUIDANCE_WITH_CERES)
   list(APPEND GUIDANCE_UNIT_TESTS test_degeneracy_and_jet.cpp)  # needs ceres/jet.h
 endif()

@@ -1,6 +1,8 @@
 // The batch entry point: the same numbers as single runs, at any thread count.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "guidance/batch.hpp"
@@ -8,7 +10,7 @@
 
 using namespace guidance;
 
-TEST_CASE("batch evaluation equals single runs and does not depend on the thread count", "[batch][property]") {
+TEST_CASE("scalar batch evaluation equals single runs and does not depend on the thread count", "[batch][property]") {
   Scenario sc = default_scenario(Mode::coastal);
   sc.simulation.horizon_s = 300.0;
   const PreparedScenario ps(sc);
@@ -17,9 +19,9 @@ TEST_CASE("batch evaluation equals single runs and does not depend on the thread
   std::vector<LosGains<double>> cands;
   for (int i = 0; i < 37; ++i) cands.push_back({k1(rng), k2(rng), 241.5, 0.2});
 
-  const auto one = evaluate_batch(ps, cands, {1});
-  const auto two = evaluate_batch(ps, cands, {2});
-  const auto three = evaluate_batch(ps, cands, {3});
+  const auto one = evaluate_batch(ps, cands, {1, BatchPath::scalar});
+  const auto two = evaluate_batch(ps, cands, {2, BatchPath::scalar});
+  const auto three = evaluate_batch(ps, cands, {3, BatchPath::scalar});
   REQUIRE(one.size() == cands.size());
   for (std::size_t i = 0; i < cands.size(); ++i) {
     Scenario s1 = sc;
@@ -43,4 +45,68 @@ TEST_CASE("a diverging run scores a large finite cost instead of NaN", "[batch][
   CHECK(r[0].cost.J == kDivergedCost);
   CHECK_FALSE(r[1].metrics.diverged);
   CHECK(std::isfinite(r[1].cost.J));
+}
+
+#include "guidance/config.hpp"
+
+namespace {
+Scenario peer() {
+  Scenario s = apply_yaml_text(default_scenario(Mode::coastal), *embedded_config_text("peer-benchmark"), "peer-benchmark");
+  validate(s);
+  return s;
+}
+double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+}  // namespace
+
+TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and does not depend on threads", "[batch][simd]") {
+  if (!simd_path_available(PreparedScenario(peer()))) {
+    WARN("no AVX2 on this CPU or GUIDANCE_SIMD off: SIMD path not tested");
+    return;
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> k1(0.1, 30.0), k2(1.0, 100.0);
+  for (int variant = 0; variant < 5; ++variant) {
+    Scenario sc = peer();
+    if (variant == 1) set_mode(sc, Mode::ocean);
+    if (variant == 2) sc = default_scenario(Mode::coastal);  // dt 0.1, rate limit on
+    if (variant == 3) {
+      sc.los.law = LosLaw::ilos;
+      sc.criterion.heading_error = HeadingErrorDef::desired_minus_heading;
+      sc.criterion.penalty.form = PenaltyForm::linear;
+    }
+    if (variant == 4) {  // a leg that is not due north, a current at an angle
+      sc.route.waypoints = {{0, 0}, {14000, 9000}};
+      sc.current.direction_deg = 130.0;
+      sc.simulation.horizon_s = 600.0;
+    }
+    validate(sc);
+    const PreparedScenario ps(sc);
+    std::vector<LosGains<double>> cands;
+    for (int i = 0; i < 41; ++i) cands.push_back({k1(rng), k2(rng), 60.0 + 10.0 * i, 0.05 * (i % 7)});
+    const auto ref = evaluate_batch(ps, cands, {1, BatchPath::scalar});
+    const auto fast1 = evaluate_batch(ps, cands, {1, BatchPath::simd});
+    const auto fast2 = evaluate_batch(ps, cands, {2, BatchPath::simd});
+    double worst = 0.0;
+    for (std::size_t i = 0; i < cands.size(); ++i) {
+      INFO("variant " << variant << ", candidate " << i << ": K1 " << cands[i].K1 << ", K2 " << cands[i].K2);
+      CHECK(fast1[i].cost.J == fast2[i].cost.J);  // identical at any thread count
+      // libmvec's sin/atan differ from libm by up to 3 ulp. Where the loop is stable
+      // that stays at 1e-13; in the rudder-rate-limited limit cycles of Delta below the
+      // autopilot's stability limit (~68 m) or near it (< 100 m) with the steering gear's rate limit on,
+      // the switching of the limiter amplifies it to ~5e-11 (measured): 1e-9 there.
+      const double delta = cands[i].K2 * sc.ship.speed_mps / cands[i].K1;
+      const bool amplifying = sc.ship.rudder_rate_max_radps > 0.0 && sc.los.law == LosLaw::paper && delta < 100.0;
+      const double tol = amplifying ? 1e-9 : 1e-12;
+      CHECK(rel(fast1[i].cost.J, ref[i].cost.J) < tol);
+      CHECK(rel(fast1[i].cost.J_koyama, ref[i].cost.J_koyama) < tol);
+      CHECK(std::abs(fast1[i].metrics.final_cross_track_m - ref[i].metrics.final_cross_track_m) <
+            (amplifying ? 1e-6 : 1e-9) * (1 + std::abs(ref[i].metrics.final_cross_track_m)));
+      if (!amplifying) {
+        CHECK(fast1[i].metrics.saturation_time_s == ref[i].metrics.saturation_time_s);
+        worst = std::max(worst, rel(fast1[i].cost.J, ref[i].cost.J));
+      }
+    }
+    INFO("variant " << variant << " worst relative difference in J (non-amplifying candidates): " << worst);
+    CHECK(worst < 1e-12);
+  }
 }

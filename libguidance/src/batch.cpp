@@ -2,13 +2,36 @@
 
 #include <omp.h>
 
+#if GUIDANCE_SIMD
+#include "simd/batch_avx2.hpp"
+#endif
+
 namespace guidance {
+
+bool simd_path_available(const PreparedScenario& ps) {
+#if GUIDANCE_SIMD
+  static const bool cpu = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return cpu && ps.legs.size() == 1 && ps.scenario.current.frame == CurrentFrame::earth && ps.steps > 0;
+#else
+  (void)ps;
+  return false;
+#endif
+}
 
 std::vector<RunResult<double>> evaluate_batch(const PreparedScenario& ps, std::span<const LosGains<double>> candidates,
                                               const BatchOptions& options) {
   std::vector<RunResult<double>> out(candidates.size());
-  const NomotoPlant plant(ps.scenario.ship);
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+#if GUIDANCE_SIMD
+  if (options.path != BatchPath::scalar && !candidates.empty() && simd_path_available(ps)) {
+    const Leg& leg = ps.legs.front();
+    const simd::FastLeg fl{leg.course, path_errors(leg, ps.scenario.initial.x_m, ps.scenario.initial.y_m).cross_track};
+    const NomotoCrossTrackPlant plant(ps.scenario.ship, leg, ps.current);
+    simd::evaluate_avx2(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
+    return out;
+  }
+#endif
+  const NomotoPlant plant(ps.scenario.ship);
   const auto n = static_cast<std::ptrdiff_t>(candidates.size());
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (n > 1)
   for (std::ptrdiff_t i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = simulate<double>(ps, plant, candidates[i]);

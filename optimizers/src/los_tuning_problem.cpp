@@ -80,6 +80,21 @@ double LosTuningProblem::constraint(std::span<const double> x) const {
   return r.metrics.max_abs_cross_track_after_settling_m - ps_.scenario.criterion.penalty.corridor_m;
 }
 
+std::vector<std::pair<std::string, double>> LosTuningProblem::breakdown(std::span<const double> x) const {
+  const NomotoPlant plant(ps_.scenario.ship);
+  const RunResult<double> r = simulate<double>(ps_, plant, gains_at(x));
+  const LosGains<double> g = gains_at(x);
+  const double delta = ps_.scenario.los.law == LosLaw::paper ? g.K2 * plant.speed_mps() / g.K1 : g.lookahead_m;
+  return {{"J", r.cost.J},
+          {"J_koyama", r.cost.J_koyama},
+          {"penalty", r.cost.penalty},
+          {"lookahead_m", delta},
+          {"max_abs_cross_track_m", r.metrics.max_abs_cross_track_m},
+          {"max_abs_cross_track_after_settling_m", r.metrics.max_abs_cross_track_after_settling_m},
+          {"final_cross_track_m", r.metrics.final_cross_track_m},
+          {"rudder_rms_deg", r.metrics.rudder_rms_rad * 180.0 / kPi}};
+}
+
 std::size_t LosTuningProblem::residual_count() const {
   return static_cast<std::size_t>(ps_.steps) * (ps_.scenario.criterion.penalty.enabled ? 3 : 2);
 }

@@ -29,6 +29,10 @@ NloptOptions nlopt_options(const RunRequest& r, const TuningSettings& t) {
 }
 }  // namespace
 
+namespace {
+OptimResult run_named(LosTuningProblem& problem, const TuningSettings& t, const RunRequest& r, ProgressCallback progress);
+}
+
 void validate(const RunRequest& r, const LosTuningProblem& p) {
   const std::string allowed = "allowed: ga, ceres, nlopt:NAME (e.g. nlopt:LN_SBPLX, nlopt:LN_BOBYQA, nlopt:GN_DIRECT_L, nlopt:G_MLSL_LDS, nlopt:LD_MMA)";
   if (r.optimizer == "ga" || r.optimizer == "ceres") {
@@ -44,6 +48,13 @@ void validate(const RunRequest& r, const LosTuningProblem& p) {
 }
 
 OptimResult run_optimizer(LosTuningProblem& problem, const TuningSettings& t, const RunRequest& r, ProgressCallback progress) {
+  OptimResult res = run_named(problem, t, r, std::move(progress));
+  if (!res.x.empty()) res.breakdown = problem.breakdown(res.x);
+  return res;
+}
+
+namespace {
+OptimResult run_named(LosTuningProblem& problem, const TuningSettings& t, const RunRequest& r, ProgressCallback progress) {
   validate(r, problem);
   if (r.optimizer == "ga") {
     const GaOptions o = ga_options(t, r.seed);
@@ -59,5 +70,6 @@ OptimResult run_optimizer(LosTuningProblem& problem, const TuningSettings& t, co
   if (r.corridor_constraint) problem.set_penalty_enabled(false);
   return run_nlopt(problem, nlopt_options(r, t), std::move(progress));
 }
+}  // namespace
 
 }  // namespace guidance::opt

@@ -8,9 +8,20 @@
 
 namespace guidance {
 
-struct BatchOptions {
-  int threads = 0;  // OpenMP threads; 0 = the runtime's default (OMP_NUM_THREADS or all cores)
+enum class BatchPath {
+  automatic,  // the SIMD kernel when the scenario and the CPU allow it, else scalar
+  scalar,     // one simulate<double> per candidate (the reference)
+  simd,       // the AVX2 kernel; falls back to scalar where it does not apply
 };
+
+struct BatchOptions {
+  int threads = 0;                      // OpenMP threads; 0 = the runtime's default (OMP_NUM_THREADS or all cores)
+  BatchPath path = BatchPath::automatic;  // which implementation evaluates the batch
+};
+
+// True when the AVX2 kernel can run this scenario here: one leg, earth-frame
+// current, a CPU with AVX2 and FMA, and a build with GUIDANCE_SIMD.
+bool simd_path_available(const PreparedScenario& ps);
 
 // Evaluates every candidate with the scenario's law; results[i] belongs to
 // candidates[i]. Each candidate is independent and deterministic, so results do

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "guidance/current.hpp"
+#include "guidance/route.hpp"
 #include "guidance/ship.hpp"
 
 namespace guidance {
@@ -60,6 +61,37 @@ class NomotoPlant {
   double u_;
   double K_;
   double inv_T_;
+};
+
+// The same ship seen from one straight leg (course chi): state (Pe, psi, r) with
+//   Pe' = u*sin(psi - chi) + Vp,   Vp = -Vc_n*sin(chi) + Vc_e*cos(chi),
+// which is d/dt of Pe = -(x - x0)*sin(chi) + (y - y0)*cos(chi) under NomotoPlant in
+// an earth-frame current: exact, not an approximation, and it needs one sine per
+// RK4 stage instead of a sine and a cosine. Used by the batch fast path; a route
+// of one leg and an earth-frame current only.
+class NomotoCrossTrackPlant {
+ public:
+  static constexpr int kStates = 3;  // Pe, psi, r
+  template <class S>
+  using State = std::array<S, kStates>;
+
+  NomotoCrossTrackPlant(const Ship& ship, const Leg& leg, const CurrentModel& current)
+      : u_(ship.speed_mps),
+        K_(ship.nomoto_K_per_s),
+        inv_T_(1.0 / ship.nomoto_T_s),
+        course_(leg.course),
+        v_perp_(-current.north_mps() * leg.sin_c + current.east_mps() * leg.cos_c) {}
+
+  template <class S>
+  State<S> derivative(const State<S>& s, const S& delta, const CurrentModel&) const {
+    using std::sin;
+    return {u_ * sin(s[1] - course_) + v_perp_, s[2], (K_ * delta - s[2]) * inv_T_};
+  }
+
+  double speed_mps() const { return u_; }
+
+ private:
+  double u_, K_, inv_T_, course_, v_perp_;
 };
 
 // Classic fixed-step RK4 with the input held over the step (zero-order hold).

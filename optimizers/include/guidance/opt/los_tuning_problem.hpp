@@ -28,6 +28,8 @@ class LosTuningProblem : public BoxProblem {
   void evaluate(std::span<const double> xs, std::span<double> J) const override;
   bool has_gradient() const override { return true; }
   double evaluate_gradient(std::span<const double> x, std::span<double> grad) const override;
+  // J, J_koyama, penalty, lookahead_m, max/final cross-track, rudder RMS at x.
+  std::vector<std::pair<std::string, double>> breakdown(std::span<const double> x) const override;
   bool has_constraint() const override { return true; }
   // max |Pe| after the settling time minus the corridor [m]: feasible when <= 0.
   double constraint(std::span<const double> x) const override;

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace guidance::opt {
@@ -24,6 +25,9 @@ class BoxProblem {
   // J and dJ/dx at one point (forward-mode autodiff). Default: unsupported.
   virtual bool has_gradient() const { return false; }
   virtual double evaluate_gradient(std::span<const double> x, std::span<double> grad) const;
+
+  // Named parts of J (and other figures) at x, for results. Default: none.
+  virtual std::vector<std::pair<std::string, double>> breakdown(std::span<const double> x) const;
 
   // A single inequality constraint c(x) <= 0 (e.g. the corridor). Default: none.
   virtual bool has_constraint() const { return false; }

@@ -35,7 +35,7 @@ class Tracker {
     }
   }
   void iteration(int it, double current_J) {
-    history_.push_back({it, evaluations_, best_J_, current_J});
+    history_.push_back({it, evaluations_, best_J_, current_J, best_x_});
     if (cb_) cb_(history_.back());
   }
   double best_J() const { return best_J_; }

@@ -1,0 +1,22 @@
+// The AVX2 batch kernel's entry point (compiled with -mavx2 in its own unit and
+// called only after a run-time CPU check).
+#pragma once
+
+#include <cstddef>
+
+#include "guidance/simulate.hpp"
+
+namespace guidance::simd {
+
+// What the kernel needs of the single leg, computed by the caller (so this unit,
+// built for AVX2, instantiates no inline double code that other units share).
+struct FastLeg {
+  double course;                // chi_p [rad]
+  double initial_cross_track_m; // Pe at t = 0
+};
+
+// Runs candidates [0, n) of a one-leg, earth-frame-current scenario four at a time.
+void evaluate_avx2(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
+                   const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads);
+
+}  // namespace guidance::simd

@@ -1,0 +1,60 @@
+// Way-point routes: the switching rule and the signed cross-track error on each leg.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "guidance/config.hpp"
+#include "guidance/simulate.hpp"
+
+using namespace guidance;
+
+TEST_CASE("cross-track error is signed positive to starboard on any leg course", "[route]") {
+  for (double course_deg : {0.0, 45.0, 90.0, 200.0, -60.0}) {
+    const double c = deg_to_rad(course_deg);
+    Route r;
+    r.waypoints = {{100.0, -50.0}, {100.0 + 1000.0 * std::cos(c), -50.0 + 1000.0 * std::sin(c)}};
+    const Leg leg = make_legs(r).front();
+    // A point 30 m along and 12 m to starboard (starboard of a course c is the direction c + 90 deg).
+    const double x = 100.0 + 30.0 * std::cos(c) + 12.0 * std::cos(c + kPi / 2);
+    const double y = -50.0 + 30.0 * std::sin(c) + 12.0 * std::sin(c + kPi / 2);
+    const PathErrors<double> e = path_errors(leg, x, y);
+    INFO("course " << course_deg);
+    CHECK(e.along == Approx(30.0).epsilon(1e-12));
+    CHECK(e.cross_track == Approx(12.0).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("legs switch when the foot point passes the way-point (minus switch_distance)", "[route]") {
+  Route r;
+  r.waypoints = {{0, 0}, {1000, 0}, {1000, 1000}};
+  const auto legs = make_legs(r);
+  CHECK(active_leg(legs, 0, 999.0, 5.0, 0.0) == 0);
+  CHECK(active_leg(legs, 0, 1000.0, 5.0, 0.0) == 1);
+  CHECK(active_leg(legs, 0, 900.0, 5.0, 150.0) == 1);
+  CHECK(active_leg(legs, 1, 5000.0, 5000.0, 0.0) == 1);  // the last leg is followed beyond its end
+}
+
+TEST_CASE("a ship on a two-leg route turns onto the second leg and settles on it", "[route][simulation]") {
+  Scenario sc = default_scenario(Mode::ocean);
+  sc.current.speed_mps = 0.0;
+  sc.initial.y_m = 0.0;
+  sc.los.law = LosLaw::lookahead;
+  sc.los.lookahead_m = 300.0;
+  sc.route.waypoints = {{0, 0}, {3000, 0}, {3000, 12000}};  // north, then east
+  sc.route.switch_distance_m = 200.0;
+  sc.simulation = {0.5, 2000.0};
+  validate(sc);
+  Trace trace;
+  const RunResult<double> r = simulate(sc, &trace);
+  const TraceSample& end = trace.back();
+  CHECK(end.leg == 1);
+  CHECK(std::abs(end.cross_track_m) < 0.5);
+  CHECK(std::abs(ssa(end.psi_rad - kPi / 2)) < deg_to_rad(0.5));
+  // The switch happened once, 200 m before the way-point.
+  int switches = 0;
+  for (std::size_t i = 1; i < trace.size(); ++i) switches += trace[i].leg != trace[i - 1].leg;
+  CHECK(switches == 1);
+  for (std::size_t i = 1; i < trace.size(); ++i)
+    if (trace[i].leg == 1 && trace[i - 1].leg == 0) CHECK(trace[i - 1].x_m == Approx(2800.0).margin(10.0));
+  CHECK(r.metrics.final_cross_track_m == Approx(end.cross_track_m));
+}
