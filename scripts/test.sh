@@ -13,7 +13,8 @@ ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
 
 if [ "${1:-}" != "--fast" ]; then
   cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGUIDANCE_SANITIZE=ON >/dev/null
-  cmake --build "$root/build-asan" -j"$jobs"
+  # Only what the tests run: the report, benchmark and landscape programs are not exercised there.
+  cmake --build "$root/build-asan" -j"$jobs" --target guidance_tests sim-los tune-los
   # The find_package test installs and rebuilds the project; it is covered by the Release pass.
   ASAN_OPTIONS=detect_leaks=1 ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" -E '^package\.'
 fi
