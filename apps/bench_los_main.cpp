@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
     doc["machine"] = {{"cpu", cpu_model()}, {"threads", all}, {"host", host}};
     doc["scenario"] = {{"config", "configs/peer-benchmark.yaml"}, {"steps_per_run", ps.steps}, {"dt_s", sc.simulation.dt_s}};
     doc["simd_path_available"] = simd_path_available(ps);
+    doc["cpu_avx512"] = static_cast<bool>(__builtin_cpu_supports("avx512f"));
 
     // Scalar reference path: one simulate<double> after another on one thread.
     {
@@ -142,16 +143,17 @@ int main(int argc, char** argv) {
     // Batch path at several sizes, 1 thread and all threads, SIMD and scalar kernels.
     nlohmann::json batch = nlohmann::json::array();
     const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1, 48, 1000} : std::vector<std::size_t>{1, 48, 1000, 100000};
-    for (BatchPath path : {BatchPath::simd, BatchPath::scalar}) {
+    const auto path_name = [](BatchPath p) { return p == BatchPath::simd ? "simd" : p == BatchPath::simd_avx2 ? "simd_avx2" : "scalar"; };
+    for (BatchPath path : {BatchPath::simd, BatchPath::simd_avx2, BatchPath::scalar}) {
       for (std::size_t n : sizes) {
         const auto c = candidates(n, 2);
         for (int threads : {1, all}) {
-          if (path == BatchPath::scalar && n == 100000 && threads == 1) continue;  // minutes; the scaling is shown elsewhere
+          if (path != BatchPath::simd && n == 100000 && threads == 1) continue;  // slow; the scaling is shown elsewhere
           const double t = time_it([&] { (void)evaluate_batch(ps, c, {threads, path}); }, n >= 100000 ? 0.0 : min_s);
           const double rate = static_cast<double>(n) * steps / t;
-          batch.push_back({{"path", path == BatchPath::simd ? "simd" : "scalar"}, {"batch", n}, {"threads", threads},
+          batch.push_back({{"path", path_name(path)}, {"batch", n}, {"threads", threads},
                            {"seconds_per_batch", t}, {"ship_steps_per_s", rate}});
-          std::cerr << (path == BatchPath::simd ? "simd  " : "scalar") << " batch " << n << ", " << threads
+          std::cerr << path_name(path) << " batch " << n << ", " << threads
                     << " thread(s): " << rate << " ship-steps/s\n";
         }
       }

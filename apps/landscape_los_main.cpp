@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
                           {"best_cell", {{"K1", cands[best].K1}, {"K2", cands[best].K2}, {"J", r[best].cost.J}, {"lookahead_m", delta}}},
                           {"optimizer", optimizer}, {"seed", seed}, {"optimizer_J", res.J}, {"config", to_json(sc)}};
     write_file_atomically((d / "landscape.json").string(), dump_json(doc));
-    render_plot_files("plots/landscape", {{"grid", csv.str()}, {"ray", ray.str()}, {"path", path.str()}},
+    const std::string grid_text = csv.str().substr(csv.str().find('\n') + 1);  // gnuplot's image wants no header
+    render_plot_files("plots/landscape", {{"grid", grid_text}, {"ray", ray.str()}, {"path", path.str()}},
                       (d / "landscape.png").string(),
                       {{"title", "'J(K1, K2), " + std::string(to_string(sc.mode)) + ", " + std::to_string(grid) + "x" +
                                      std::to_string(grid) + " in " + std::to_string(wall) + " s; best Delta " +

@@ -33,11 +33,12 @@ add_library(guidance
   ${embedded_cpp})
 add_library(guidance::guidance ALIAS guidance)
 
-# The AVX2 batch kernel: its own unit with -mavx2 -mfma, called after a run-time
+# The SIMD batch kernels: one unit per instruction set (AVX2, AVX-512), chosen after a run-time
 # CPU check; vector sin/atan from glibc's libmvec (part of libc6, no extra package).
 if(GUIDANCE_SIMD)
-  target_sources(guidance PRIVATE src/simd/batch_avx2.cpp)
+  target_sources(guidance PRIVATE src/simd/batch_avx2.cpp src/simd/batch_avx512.cpp)
   set_source_files_properties(src/simd/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(src/simd/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma")
   target_compile_definitions(guidance PRIVATE GUIDANCE_SIMD=1)
   target_link_libraries(guidance PUBLIC mvec)
 else()

@@ -86,6 +86,7 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
     const auto ref = evaluate_batch(ps, cands, {1, BatchPath::scalar});
     const auto fast1 = evaluate_batch(ps, cands, {1, BatchPath::simd});
     const auto fast2 = evaluate_batch(ps, cands, {2, BatchPath::simd});
+    const auto avx2 = evaluate_batch(ps, cands, {2, BatchPath::simd_avx2});  // the 4-lane kernel too
     double worst = 0.0;
     for (std::size_t i = 0; i < cands.size(); ++i) {
       INFO("variant " << variant << ", candidate " << i << ": K1 " << cands[i].K1 << ", K2 " << cands[i].K2);
@@ -98,6 +99,7 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
       const bool amplifying = sc.ship.rudder_rate_max_radps > 0.0 && sc.los.law == LosLaw::paper && delta < 100.0;
       const double tol = amplifying ? 1e-9 : 1e-12;
       CHECK(rel(fast1[i].cost.J, ref[i].cost.J) < tol);
+      CHECK(rel(avx2[i].cost.J, ref[i].cost.J) < tol);
       CHECK(rel(fast1[i].cost.J_koyama, ref[i].cost.J_koyama) < tol);
       CHECK(std::abs(fast1[i].metrics.final_cross_track_m - ref[i].metrics.final_cross_track_m) <
             (amplifying ? 1e-6 : 1e-9) * (1 + std::abs(ref[i].metrics.final_cross_track_m)));

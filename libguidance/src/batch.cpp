@@ -3,7 +3,7 @@
 #include <omp.h>
 
 #if GUIDANCE_SIMD
-#include "simd/batch_avx2.hpp"
+#include "simd/batch_simd.hpp"
 #endif
 
 namespace guidance {
@@ -27,7 +27,11 @@ std::vector<RunResult<double>> evaluate_batch(const PreparedScenario& ps, std::s
     const Leg& leg = ps.legs.front();
     const simd::FastLeg fl{leg.course, path_errors(leg, ps.scenario.initial.x_m, ps.scenario.initial.y_m).cross_track};
     const NomotoCrossTrackPlant plant(ps.scenario.ship, leg, ps.current);
-    simd::evaluate_avx2(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
+    static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+    if (avx512 && options.path != BatchPath::simd_avx2)
+      simd::evaluate_avx512(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
+    else
+      simd::evaluate_avx2(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
     return out;
   }
 #endif

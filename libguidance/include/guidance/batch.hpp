@@ -11,7 +11,8 @@ namespace guidance {
 enum class BatchPath {
   automatic,  // the SIMD kernel when the scenario and the CPU allow it, else scalar
   scalar,     // one simulate<double> per candidate (the reference)
-  simd,       // the AVX2 kernel; falls back to scalar where it does not apply
+  simd,       // the widest SIMD kernel the CPU has (AVX-512, else AVX2); scalar where it does not apply
+  simd_avx2,  // the AVX2 kernel even on an AVX-512 CPU (for benchmarks and tests)
 };
 
 struct BatchOptions {
@@ -19,7 +20,7 @@ struct BatchOptions {
   BatchPath path = BatchPath::automatic;  // which implementation evaluates the batch
 };
 
-// True when the AVX2 kernel can run this scenario here: one leg, earth-frame
+// True when a SIMD kernel can run this scenario here: one leg, earth-frame
 // current, a CPU with AVX2 and FMA, and a build with GUIDANCE_SIMD.
 bool simd_path_available(const PreparedScenario& ps);
 

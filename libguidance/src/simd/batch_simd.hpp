@@ -1,5 +1,5 @@
-// The AVX2 batch kernel's entry point (compiled with -mavx2 in its own unit and
-// called only after a run-time CPU check).
+// The SIMD batch kernels' entry points (each compiled for its instruction set in
+// its own unit and called only after a run-time CPU check).
 #pragma once
 
 #include <cstddef>
@@ -15,7 +15,10 @@ struct FastLeg {
   double initial_cross_track_m; // Pe at t = 0
 };
 
-// Runs candidates [0, n) of a one-leg, earth-frame-current scenario four at a time.
+// Run candidates [0, n) of a one-leg, earth-frame-current scenario four (AVX2) or
+// eight (AVX-512) at a time.
+void evaluate_avx512(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
+                     const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads);
 void evaluate_avx2(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
                    const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads);
 

@@ -1,0 +1,12 @@
+// AVX-512 instantiation of the batch kernel (this unit is compiled with -mavx512f -mavx512dq).
+#include "pack8.hpp"
+#include "batch_kernel.hpp"
+
+namespace guidance::simd {
+
+void evaluate_avx512(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
+                     const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads) {
+  evaluate_lanes<Pack8>(ps, leg, plant, candidates, n, out, threads);
+}
+
+}  // namespace guidance::simd

@@ -1,0 +1,123 @@
+// The batch kernel, written once over a SIMD pack type P (Pack4 for AVX2, Pack8 for
+// AVX-512): the shared templates (los_heading, pd_rudder_command,
+// apply_rudder_limits, rk4_step) on the cross-track form of the Nomoto plant, one
+// lane per candidate. Differences from the scalar path come only from libmvec's
+// sin/atan (at most 3-4 ulp from libm). Included by one unit per instruction set.
+#pragma once
+
+#include <omp.h>
+
+#include "batch_simd.hpp"
+
+namespace guidance::simd {
+
+template <class P>
+struct LaneSums {
+  P psi2, d2, pen, pe2, max_pe, max_pe_settled, n_sat, n_inside;
+};
+
+template <class P>
+void run_chunk(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant, const LosGains<double>* c,
+               std::size_t m, RunResult<double>* out) {
+  const Scenario& sc = ps.scenario;
+  const double dt = sc.simulation.dt_s;
+  const double u = plant.speed_mps();
+  const std::int64_t n = ps.steps;
+  const CriterionOptions& co = sc.criterion;
+  const double sat_level = sc.ship.rudder_max_rad * (1.0 - 1e-12);
+
+  // Lanes past m repeat the last candidate; their results are dropped.
+  constexpr std::size_t W = sizeof(P) / sizeof(double);
+  alignas(64) double k1[W], k2[W], la[W], ka[W];
+  for (std::size_t i = 0; i < W; ++i) {
+    const LosGains<double>& g = c[i < m ? i : m - 1];
+    k1[i] = g.K1;
+    k2[i] = g.K2;
+    la[i] = g.lookahead_m;
+    ka[i] = g.kappa;
+  }
+  const LosGains<P> gains{P::load(k1), P::load(k2), P::load(la), P::load(ka)};
+
+  NomotoCrossTrackPlant::State<P> s{P(leg.initial_cross_track_m), P(sc.initial.psi_rad), P(sc.initial.r_radps)};
+  P delta_prev(sc.initial.delta_rad), y_int(0.0);
+  LaneSums<P> a{};
+  const P corridor(co.penalty.corridor_m), zero(0.0), one(1.0), sat(sat_level);
+  const bool quadratic = co.penalty.form == PenaltyForm::quadratic;
+  const bool path_minus_heading = co.heading_error == HeadingErrorDef::path_minus_heading;
+
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const P pe = s[0];
+    const P psi_d = los_heading(sc.los.law, gains, u, leg.course, pe, y_int);
+    const P cmd = pd_rudder_command(sc.autopilot, psi_d, s[1], s[2]);
+    const P delta = apply_rudder_limits(ps.rudder, cmd, delta_prev, dt);
+    const P psi_e = path_minus_heading ? ssa(leg.course - s[1]) : ssa(psi_d - s[1]);
+
+    a.psi2 += psi_e * psi_e;
+    a.d2 += delta * delta;
+    const P ape = abs(pe);
+    const P excess = select(greater(ape - corridor, zero), zero, ape - corridor);
+    a.pen += quadratic ? excess * excess : excess;
+    a.max_pe = select(less(a.max_pe, ape), a.max_pe, ape);
+    a.pe2 += ape * ape;
+    if (t >= co.settling_time_s) a.max_pe_settled = select(less(a.max_pe_settled, ape), a.max_pe_settled, ape);
+    a.n_sat += select(greater_equal(abs(delta), sat), zero, one);
+    a.n_inside += select(less_equal(ape, corridor), zero, one);
+
+    if (sc.los.law == LosLaw::ilos) y_int = y_int + dt * integral_los_rate(gains, u, pe, y_int);
+    s = rk4_step(plant, s, delta, ps.current, dt);
+    delta_prev = delta;
+  }
+
+  alignas(64) double psi2[W], d2[W], pen[W], pe2[W], mx[W], mxs[W], nsat[W], nin[W], pe_end[W], psi_end[W], r_end[W], yi[W];
+  a.psi2.store(psi2);
+  a.d2.store(d2);
+  a.pen.store(pen);
+  a.pe2.store(pe2);
+  a.max_pe.store(mx);
+  a.max_pe_settled.store(mxs);
+  a.n_sat.store(nsat);
+  a.n_inside.store(nin);
+  s[0].store(pe_end);
+  s[1].store(psi_end);
+  s[2].store(r_end);
+  y_int.store(yi);
+  const double nd = static_cast<double>(n);
+  for (std::size_t i = 0; i < m; ++i) {
+    RunResult<double>& r = out[i];
+    r.cost.mean_heading_error_sq = psi2[i] / nd;
+    r.cost.mean_rudder_sq = d2[i] / nd;
+    r.cost.J_koyama = co.w_heading * psi2[i] / nd + co.w_rudder * d2[i] / nd;
+    r.cost.penalty = co.penalty.enabled ? co.penalty.weight * (pen[i] / nd) / co.penalty.scale : 0.0;
+    r.cost.J = r.cost.J_koyama + r.cost.penalty;
+    r.metrics = Metrics{};
+    r.metrics.max_abs_cross_track_m = mx[i];
+    r.metrics.rms_cross_track_m = std::sqrt(pe2[i] / nd);
+    r.metrics.final_cross_track_m = pe_end[i];
+    r.metrics.max_abs_cross_track_after_settling_m = mxs[i];
+    r.metrics.rudder_rms_rad = std::sqrt(d2[i] / nd);
+    r.metrics.saturation_time_s = nsat[i] * dt;
+    r.metrics.time_inside_corridor_s = nin[i] * dt;
+    r.metrics.final_integral_state_m = yi[i];
+    const bool finite = std::isfinite(r.cost.J) && std::isfinite(pe_end[i]) && std::isfinite(psi_end[i]) && std::isfinite(r_end[i]);
+    if (!finite) {
+      r.metrics.diverged = true;
+      r.cost.J = kDivergedCost;
+    }
+  }
+}
+
+template <class P>
+void evaluate_lanes(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
+                    const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads) {
+  constexpr std::size_t W = sizeof(P) / sizeof(double);
+  const auto chunks = static_cast<std::ptrdiff_t>((n + W - 1) / W);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (chunks > 1)
+  for (std::ptrdiff_t c = 0; c < chunks; ++c) {
+    const std::size_t first = static_cast<std::size_t>(c) * W;
+    const std::size_t left = n - first;
+    run_chunk<P>(ps, leg, plant, candidates + first, left < W ? left : W, out + first);
+  }
+}
+
+}  // namespace guidance::simd
