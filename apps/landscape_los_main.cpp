@@ -15,6 +15,7 @@
 #include "guidance/opt/optimizer.hpp"
 #include "guidance/version.hpp"
 #include "output_files.hpp"
+#include "run_guarded.hpp"
 
 int main(int argc, char** argv) {
   using namespace guidance;
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
+  return run_guarded("landscape-los", [&]() -> int {
     const Mode mode = *parse_mode(mode_s);
     Scenario sc = config.empty() ? default_scenario(mode) : load_scenario_file(config, mode);
     sc.los.law = LosLaw::paper;
@@ -102,17 +103,5 @@ int main(int argc, char** argv) {
               << " ship-steps/s); best cell Delta = " << delta << " m, J = " << r[best].cost.J << "\n";
     std::cout << dump_json(doc);
     return kExitOk;
-  } catch (const ConfigError& e) {
-    std::cerr << "landscape-los: error: " << e.what() << "\n";
-    return kExitBadConfig;
-  } catch (const InputError& e) {
-    std::cerr << "landscape-los: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::cerr << "landscape-los: error: " << e.what() << "\n";
-    return kExitOutputError;
-  } catch (const std::exception& e) {
-    std::cerr << "landscape-los: internal error: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }

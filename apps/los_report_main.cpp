@@ -19,6 +19,7 @@
 #include "guidance/run_report.hpp"
 #include "guidance/version.hpp"
 #include "output_files.hpp"
+#include "run_guarded.hpp"
 
 namespace {
 
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
-  try {
+  return run_guarded("los-report", [&]() -> int {
     fs::create_directories(out);
     const fs::path d(out);
     std::ostringstream md;
@@ -340,14 +341,5 @@ int main(int argc, char** argv) {
     write_file_atomically((d / "README.md").string(), md.str());
     std::cerr << "los-report: wrote " << (d / "README.md").string() << "\n";
     return kExitOk;
-  } catch (const ConfigError& e) {
-    std::cerr << "los-report: error: " << e.what() << "\n";
-    return kExitBadConfig;
-  } catch (const OutputError& e) {
-    std::cerr << "los-report: error: " << e.what() << "\n";
-    return kExitOutputError;
-  } catch (const std::exception& e) {
-    std::cerr << "los-report: internal error: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }

@@ -14,6 +14,7 @@
 #include "guidance/simulate.hpp"
 #include "guidance/version.hpp"
 #include "output_files.hpp"
+#include "run_guarded.hpp"
 
 namespace {
 
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
-  try {
+  return run_guarded("sim-los", [&]() -> int {
     const Scenario sc = resolve(f);
     for (const std::string* p : {&f.csv, &f.json, &f.plot})
       if (!p->empty()) check_writable(*p);
@@ -129,17 +130,5 @@ int main(int argc, char** argv) {
     if (!f.quiet)
       for (const auto& n : doc["notes"]) std::cerr << "sim-los: note: " << n.get<std::string>() << "\n";
     return kExitOk;
-  } catch (const ConfigError& e) {
-    std::cerr << "sim-los: error: " << e.what() << "\n";
-    return kExitBadConfig;
-  } catch (const InputError& e) {
-    std::cerr << "sim-los: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::cerr << "sim-los: error: " << e.what() << "\n";
-    return kExitOutputError;
-  } catch (const std::exception& e) {
-    std::cerr << "sim-los: internal error: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }

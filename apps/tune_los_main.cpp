@@ -18,6 +18,7 @@
 #include "guidance/run_report.hpp"
 #include "guidance/version.hpp"
 #include "output_files.hpp"
+#include "run_guarded.hpp"
 
 namespace {
 
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
-  try {
+  return run_guarded("tune-los", [&]() -> int {
     const Mode mode = *parse_mode(f.mode);
     Scenario sc = f.config.empty() ? default_scenario(mode) : load_scenario_file(f.config, mode);
     if (!f.law.empty()) sc.los.law = f.law == "paper" ? LosLaw::paper : f.law == "lookahead" ? LosLaw::lookahead : LosLaw::ilos;
@@ -235,17 +236,5 @@ int main(int argc, char** argv) {
       for (const auto& w : warnings) std::cerr << "tune-los: warning: " << w.get<std::string>() << "\n";
     }
     return res.interrupted ? kExitInterrupted : kExitOk;
-  } catch (const ConfigError& e) {
-    std::cerr << "tune-los: error: " << e.what() << "\n";
-    return kExitBadConfig;
-  } catch (const InputError& e) {
-    std::cerr << "tune-los: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::cerr << "tune-los: error: " << e.what() << "\n";
-    return kExitOutputError;
-  } catch (const std::exception& e) {
-    std::cerr << "tune-los: internal error: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }
