@@ -129,6 +129,14 @@ int main(int argc, char** argv) {
     doc["simd_path_available"] = simd_path_available(ps);
     doc["cpu_avx512"] = static_cast<bool>(__builtin_cpu_supports("avx512f"));
 
+    // Scalar kernel: the batch kernel on plain doubles, one candidate after another, one thread.
+    {
+      const auto c = candidates(48, 1);
+      const double t = time_it([&] { (void)evaluate_batch(ps, c, {1, BatchPath::scalar_kernel}); }, min_s);
+      const double rate = 48.0 * steps / t;
+      doc["scalar_kernel"] = {{"ship_steps_per_s", rate}, {"batch", 48}, {"threads", 1}};
+      std::cerr << "scalar kernel, 1 thread: " << rate << " ship-steps/s\n";
+    }
     // Scalar reference path: one simulate<double> after another on one thread.
     {
       const auto c = candidates(48, 1);
@@ -143,8 +151,10 @@ int main(int argc, char** argv) {
     // Batch path at several sizes, 1 thread and all threads, SIMD and scalar kernels.
     nlohmann::json batch = nlohmann::json::array();
     const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1, 48, 1000} : std::vector<std::size_t>{1, 48, 1000, 100000};
-    const auto path_name = [](BatchPath p) { return p == BatchPath::simd ? "simd" : p == BatchPath::simd_avx2 ? "simd_avx2" : "scalar"; };
-    for (BatchPath path : {BatchPath::simd, BatchPath::simd_avx2, BatchPath::scalar}) {
+    const auto path_name = [](BatchPath p) {
+      return p == BatchPath::simd ? "simd" : p == BatchPath::simd_avx2 ? "simd_avx2" : p == BatchPath::scalar_kernel ? "scalar_kernel" : "scalar";
+    };
+    for (BatchPath path : {BatchPath::simd, BatchPath::simd_avx2, BatchPath::scalar_kernel, BatchPath::scalar}) {
       for (std::size_t n : sizes) {
         const auto c = candidates(n, 2);
         for (int threads : {1, all}) {

@@ -30,6 +30,7 @@ add_library(guidance
   src/batch.cpp
   src/run_report.cpp
   src/gain_export.cpp
+  src/simd/batch_scalar_kernel.cpp
   ${embedded_cpp})
 add_library(guidance::guidance ALIAS guidance)
 

@@ -87,10 +87,15 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
     const auto fast1 = evaluate_batch(ps, cands, {1, BatchPath::simd});
     const auto fast2 = evaluate_batch(ps, cands, {2, BatchPath::simd});
     const auto avx2 = evaluate_batch(ps, cands, {2, BatchPath::simd_avx2});  // the 4-lane kernel too
+    const auto kernel = evaluate_batch(ps, cands, {2, BatchPath::scalar_kernel});
     double worst = 0.0;
     for (std::size_t i = 0; i < cands.size(); ++i) {
       INFO("variant " << variant << ", candidate " << i << ": K1 " << cands[i].K1 << ", K2 " << cands[i].K2);
       CHECK(fast1[i].cost.J == fast2[i].cost.J);  // identical at any thread count
+      // The kernel on plain doubles does the reference's arithmetic exactly when the
+      // leg runs north (Pe' = u*sin(psi - 0) + Vp is y'), so it matches bit for bit there.
+      if (variant != 4) CHECK(kernel[i].cost.J == ref[i].cost.J);
+      else CHECK(rel(kernel[i].cost.J, ref[i].cost.J) < 1e-12);
       // libmvec's sin/atan differ from libm by up to 3 ulp. Where the loop is stable
       // that stays at 1e-13; in the rudder-rate-limited limit cycles of Delta below the
       // autopilot's stability limit (~68 m) or near it (< 100 m) with the steering gear's rate limit on,

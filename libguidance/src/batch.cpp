@@ -2,16 +2,18 @@
 
 #include <omp.h>
 
-#if GUIDANCE_SIMD
 #include "simd/batch_simd.hpp"
-#endif
 
 namespace guidance {
+
+bool kernel_applies(const PreparedScenario& ps) {
+  return ps.legs.size() == 1 && ps.scenario.current.frame == CurrentFrame::earth && ps.steps > 0;
+}
 
 bool simd_path_available(const PreparedScenario& ps) {
 #if GUIDANCE_SIMD
   static const bool cpu = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return cpu && ps.legs.size() == 1 && ps.scenario.current.frame == CurrentFrame::earth && ps.steps > 0;
+  return cpu && kernel_applies(ps);
 #else
   (void)ps;
   return false;
@@ -21,20 +23,25 @@ bool simd_path_available(const PreparedScenario& ps) {
 std::vector<RunResult<double>> evaluate_batch(const PreparedScenario& ps, std::span<const LosGains<double>> candidates,
                                               const BatchOptions& options) {
   std::vector<RunResult<double>> out(candidates.size());
+  if (candidates.empty()) return out;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-#if GUIDANCE_SIMD
-  if (options.path != BatchPath::scalar && !candidates.empty() && simd_path_available(ps)) {
+  if (options.path != BatchPath::scalar && kernel_applies(ps)) {
     const Leg& leg = ps.legs.front();
     const simd::FastLeg fl{leg.course, path_errors(leg, ps.scenario.initial.x_m, ps.scenario.initial.y_m).cross_track};
     const NomotoCrossTrackPlant plant(ps.scenario.ship, leg, ps.current);
-    static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
-    if (avx512 && options.path != BatchPath::simd_avx2)
-      simd::evaluate_avx512(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
-    else
-      simd::evaluate_avx2(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
+#if GUIDANCE_SIMD
+    if (options.path != BatchPath::scalar_kernel && simd_path_available(ps)) {
+      static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+      if (avx512 && options.path != BatchPath::simd_avx2)
+        simd::evaluate_avx512(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
+      else
+        simd::evaluate_avx2(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
+      return out;
+    }
+#endif
+    simd::evaluate_scalar_kernel(ps, fl, plant, candidates.data(), candidates.size(), out.data(), threads);
     return out;
   }
-#endif
   const NomotoPlant plant(ps.scenario.ship);
   const auto n = static_cast<std::ptrdiff_t>(candidates.size());
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (n > 1)

@@ -9,8 +9,9 @@
 namespace guidance {
 
 enum class BatchPath {
-  automatic,  // the SIMD kernel when the scenario and the CPU allow it, else scalar
+  automatic,  // the widest kernel the scenario and the CPU allow: SIMD, else the scalar kernel, else the reference
   scalar,     // one simulate<double> per candidate (the reference)
+  scalar_kernel,  // the batch kernel on plain doubles (one-leg scenarios; libm sin/atan, no SIMD)
   simd,       // the widest SIMD kernel the CPU has (AVX-512, else AVX2); scalar where it does not apply
   simd_avx2,  // the AVX2 kernel even on an AVX-512 CPU (for benchmarks and tests)
 };
@@ -20,8 +21,11 @@ struct BatchOptions {
   BatchPath path = BatchPath::automatic;  // which implementation evaluates the batch
 };
 
-// True when a SIMD kernel can run this scenario here: one leg, earth-frame
-// current, a CPU with AVX2 and FMA, and a build with GUIDANCE_SIMD.
+// True when the batch kernels apply to this scenario: one leg, earth-frame current.
+bool kernel_applies(const PreparedScenario& ps);
+
+// True when a SIMD kernel can run this scenario here: the kernels apply, the CPU
+// has AVX2 and FMA, and the build has GUIDANCE_SIMD.
 bool simd_path_available(const PreparedScenario& ps);
 
 // Evaluates every candidate with the scenario's law; results[i] belongs to

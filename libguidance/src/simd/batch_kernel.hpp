@@ -1,5 +1,5 @@
-// The batch kernel, written once over a SIMD pack type P (Pack4 for AVX2, Pack8 for
-// AVX-512): the shared templates (los_heading, pd_rudder_command,
+// The batch kernel, written once over a lane type P (Pack4 for AVX2, Pack8 for
+// AVX-512, plain double for the scalar kernel): the shared templates (los_heading, pd_rudder_command,
 // apply_rudder_limits, rk4_step) on the cross-track form of the Nomoto plant, one
 // lane per candidate. Differences from the scalar path come only from libmvec's
 // sin/atan (at most 3-4 ulp from libm). Included by one unit per instruction set.
@@ -36,7 +36,7 @@ void run_chunk(const PreparedScenario& ps, const FastLeg& leg, const NomotoCross
     la[i] = g.lookahead_m;
     ka[i] = g.kappa;
   }
-  const LosGains<P> gains{P::load(k1), P::load(k2), P::load(la), P::load(ka)};
+  const LosGains<P> gains{load_lanes<P>(k1), load_lanes<P>(k2), load_lanes<P>(la), load_lanes<P>(ka)};
 
   NomotoCrossTrackPlant::State<P> s{P(leg.initial_cross_track_m), P(sc.initial.psi_rad), P(sc.initial.r_radps)};
   P delta_prev(sc.initial.delta_rad), y_int(0.0);
@@ -70,18 +70,18 @@ void run_chunk(const PreparedScenario& ps, const FastLeg& leg, const NomotoCross
   }
 
   alignas(64) double psi2[W], d2[W], pen[W], pe2[W], mx[W], mxs[W], nsat[W], nin[W], pe_end[W], psi_end[W], r_end[W], yi[W];
-  a.psi2.store(psi2);
-  a.d2.store(d2);
-  a.pen.store(pen);
-  a.pe2.store(pe2);
-  a.max_pe.store(mx);
-  a.max_pe_settled.store(mxs);
-  a.n_sat.store(nsat);
-  a.n_inside.store(nin);
-  s[0].store(pe_end);
-  s[1].store(psi_end);
-  s[2].store(r_end);
-  y_int.store(yi);
+  store_lanes(a.psi2, psi2);
+  store_lanes(a.d2, d2);
+  store_lanes(a.pen, pen);
+  store_lanes(a.pe2, pe2);
+  store_lanes(a.max_pe, mx);
+  store_lanes(a.max_pe_settled, mxs);
+  store_lanes(a.n_sat, nsat);
+  store_lanes(a.n_inside, nin);
+  store_lanes(s[0], pe_end);
+  store_lanes(s[1], psi_end);
+  store_lanes(s[2], r_end);
+  store_lanes(y_int, yi);
   const double nd = static_cast<double>(n);
   for (std::size_t i = 0; i < m; ++i) {
     RunResult<double>& r = out[i];

@@ -19,6 +19,8 @@ struct FastLeg {
 // eight (AVX-512) at a time.
 void evaluate_avx512(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
                      const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads);
+void evaluate_scalar_kernel(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
+                            const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads);
 void evaluate_avx2(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
                    const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads);
 

@@ -48,6 +48,12 @@ inline Pack4 floor(Pack4 a) { return Pack4(_mm256_floor_pd(a.v)); }
 inline Pack4 abs(Pack4 a) { return Pack4(_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)); }
 inline Pack4 sqrt(Pack4 a) { return Pack4(_mm256_sqrt_pd(a.v)); }
 
+template <class T>
+T load_lanes(const double* p);
+template <>
+inline Pack4 load_lanes<Pack4>(const double* p) { return Pack4::load(p); }
+inline void store_lanes(Pack4 a, double* p) { a.store(p); }
+
 // Lane-wise select: mask lanes take b.
 inline Pack4 select(__m256d mask, Pack4 a, Pack4 b) { return Pack4(_mm256_blendv_pd(a.v, b.v, mask)); }
 inline __m256d greater(Pack4 a, Pack4 b) { return _mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ); }

@@ -48,6 +48,12 @@ inline Pack8 floor(Pack8 a) { return Pack8(_mm512_roundscale_pd(a.v, _MM_FROUND_
 inline Pack8 abs(Pack8 a) { return Pack8(_mm512_abs_pd(a.v)); }
 inline Pack8 sqrt(Pack8 a) { return Pack8(_mm512_sqrt_pd(a.v)); }
 
+template <class T>
+T load_lanes(const double* p);
+template <>
+inline Pack8 load_lanes<Pack8>(const double* p) { return Pack8::load(p); }
+inline void store_lanes(Pack8 a, double* p) { a.store(p); }
+
 // Lane-wise select: mask lanes take b.
 inline Pack8 select(__mmask8 mask, Pack8 a, Pack8 b) { return Pack8(_mm512_mask_blend_pd(mask, a.v, b.v)); }
 inline __mmask8 greater(Pack8 a, Pack8 b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ); }

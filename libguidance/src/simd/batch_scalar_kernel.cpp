@@ -1,0 +1,14 @@
+// The batch kernel on plain doubles: one candidate at a time, no SIMD, libm's
+// sin/atan, default compiler flags. A scalar fast path for CPUs or builds
+// without the SIMD kernels, and the "scalar kernel" figure of bench-los.
+#include "lane1.hpp"
+#include "batch_kernel.hpp"
+
+namespace guidance::simd {
+
+void evaluate_scalar_kernel(const PreparedScenario& ps, const FastLeg& leg, const NomotoCrossTrackPlant& plant,
+                            const LosGains<double>* candidates, std::size_t n, RunResult<double>* out, int threads) {
+  evaluate_lanes<double>(ps, leg, plant, candidates, n, out, threads);
+}
+
+}  // namespace guidance::simd
