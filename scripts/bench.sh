@@ -23,9 +23,12 @@ stamp=$(date -u +%Y-%m-%d)
 # Whole-process GA on the peer scenario vs the peer's vec variant, alternated.
 peer="$root/../shared/peers/python_los_ga.py"
 cfg="$root/configs/peer-benchmark.yaml"
-runs=${RUNS:-5}
+runs=${RUNS:-7}
 : > "$out/ga-vs-peer-$stamp.csv"
 echo "run,cpp_wall_s,python_vec_wall_s,python_vec_ga_wall_s" >> "$out/ga-vs-peer-$stamp.csv"
+# One untimed run of each first, so neither side pays for a cold page cache.
+"$root/build/apps/tune-los" --config "$cfg" --quiet --json /tmp/guidance-bench-cpp.json
+/usr/bin/python3 "$peer" --mode coastal --variant vec --json /tmp/guidance-bench-py.json >/dev/null
 for i in $(seq 1 "$runs"); do
   t0=$(date +%s.%N)
   "$root/build/apps/tune-los" --config "$cfg" --seed "$i" --quiet --json /tmp/guidance-bench-cpp.json
@@ -37,3 +40,5 @@ for i in $(seq 1 "$runs"); do
 done
 cat "$out/ga-vs-peer-$stamp.csv"
 "$root/build/apps/landscape-los" --config "$cfg" --grid 500 --out "$out/landscape-$stamp" > /dev/null
+/usr/bin/python3 "$root/scripts/bench_report.py" "$out" "$stamp"
+echo "bench: wrote $out/README.md" >&2
