@@ -2,27 +2,15 @@
 # Command-line contract of sim-los: outputs, exit codes, messages, no partial files.
 # Usage: sim_los_cli_test.sh PATH/TO/sim-los
 set -u
+here=$(dirname "$(realpath "${BASH_SOURCE[0]}")")
 bin=$(realpath "$1")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-pass=0 fail=0
 
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name" >&2; fi
-}
-run() {  # run EXPECTED_CODE ARGS... ; stdout -> out.txt, stderr -> err.txt, code -> $code
-  local expected="$1"; shift
-  "$bin" "$@" >out.txt 2>err.txt
-  code=$?
-  if [ "$code" -ne "$expected" ]; then
-    echo "FAIL: sim-los $* exited $code, expected $expected; stderr:" >&2; cat err.txt >&2
-    fail=$((fail + 1))
-  else
-    pass=$((pass + 1))
-  fi
-}
+tool=sim-los
+# shellcheck source=cli_lib.sh
+source "$here/cli_lib.sh"
 no_outputs() { [ ! -e run.csv ] && [ ! -e run.json ] && [ -z "$(ls -A | grep -v -e '^out.txt$' -e '^err.txt$' -e '\.yaml$')" ]; }
 
 # Embedded defaults, JSON on stdout with the documented keys.

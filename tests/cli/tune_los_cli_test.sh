@@ -5,6 +5,7 @@
 # Usage: tune_los_cli_test.sh PATH/TO/tune-los PATH/TO/sim-los SOURCE_DIR
 # Every run uses a small scenario (dt 0.5 s, 600 s, GA 12 x 6) so the whole script takes seconds.
 set -u
+here=$(dirname "$(realpath "${BASH_SOURCE[0]}")")
 if [ $# -ne 3 ]; then echo "usage: $0 PATH/TO/tune-los PATH/TO/sim-los SOURCE_DIR" >&2; exit 2; fi
 bin=$(realpath "$1")
 sim=$(realpath "$2")
@@ -13,24 +14,11 @@ work=$(mktemp -d)
 bgpid=""
 trap '[ -n "$bgpid" ] && kill -KILL -- "-$bgpid" 2>/dev/null; rm -rf "$work"' EXIT
 cd "$work"
-pass=0 fail=0
 start_s=$(date +%s)
 
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name" >&2; fi
-}
-run() {  # run EXPECTED_CODE ARGS... ; stdout -> out.txt, stderr -> err.txt, code -> $code
-  local expected="$1"; shift
-  "$bin" "$@" >out.txt 2>err.txt
-  code=$?
-  if [ "$code" -ne "$expected" ]; then
-    echo "FAIL: tune-los $* exited $code, expected $expected; stderr:" >&2; cat err.txt >&2
-    fail=$((fail + 1))
-  else
-    pass=$((pass + 1))
-  fi
-}
+tool=tune-los
+# shellcheck source=cli_lib.sh
+source "$here/cli_lib.sh"
 skip() { echo "SKIP: $*" >&2; }
 
 # jget FILE KEY: the exact text of a top-level scalar of a tune-los / sim-los JSON document
