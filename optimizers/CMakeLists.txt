@@ -28,4 +28,6 @@ target_include_directories(guidance_optimizers PUBLIC
 target_link_libraries(guidance_optimizers PUBLIC guidance::guidance PRIVATE Ceres::ceres NLopt::nlopt_cxx)
 target_compile_options(guidance_optimizers PRIVATE -Wall -Wextra)
 set_target_properties(guidance_optimizers PROPERTIES EXPORT_NAME optimizers POSITION_INDEPENDENT_CODE ON)
-# Not part of the installed package yet: guidance::guidance is (see README).
+install(TARGETS guidance_optimizers EXPORT guidanceTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/guidance/opt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guidance FILES_MATCHING PATTERN "*.hpp")

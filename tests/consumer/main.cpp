@@ -1,7 +1,9 @@
-// Runs the embedded coastal scenario through the installed library; exits 0 when
-// the result is the one the library's own tests expect (a finite J, Delta = 29.7 m).
+// Runs the embedded coastal scenario and a small GA through the installed libraries;
+// exits 0 when the results are the ones the project's own tests expect.
 #include <guidance/config.hpp>
 #include <guidance/simulate.hpp>
+#include <guidance/opt/ga.hpp>
+#include <guidance/opt/los_tuning_problem.hpp>
 #include <guidance/version.hpp>
 
 #include <cmath>
@@ -13,6 +15,13 @@ int main() {
   guidance::validate(sc);
   const auto r = guidance::simulate(sc);
   const double delta = guidance::lookahead_distance(sc.los, sc.ship.speed_mps);
-  std::printf("guidance %s: J = %.6g, Delta = %.3f m\n", guidance::kVersion, r.cost.J, delta);
-  return (std::isfinite(r.cost.J) && std::abs(delta - 29.7) < 1e-9) ? 0 : 1;
+  // A small GA through the installed optimisers must beat the paper's gains here.
+  guidance::opt::LosTuningProblem problem(sc, sc.tuning.bounds, 1);
+  guidance::opt::GaOptions ga;
+  ga.population = 10;
+  ga.generations = 3;
+  const auto best = guidance::opt::run_ga(problem, ga);
+  std::printf("guidance %s: J = %.6g, Delta = %.3f m; GA J = %.6g after %lld simulations\n", guidance::kVersion, r.cost.J,
+              delta, best.J, static_cast<long long>(best.evaluations));
+  return (std::isfinite(r.cost.J) && std::abs(delta - 29.7) < 1e-9 && best.J <= r.cost.J && best.evaluations == 34) ? 0 : 1;
 }
