@@ -69,12 +69,6 @@ Scenario at(const Scenario& sc, const opt::OptimResult& r) {
   return p.scenario_at(r.x);
 }
 
-Scenario paper_gains(Scenario s) {
-  s.los.law = LosLaw::paper;
-  s.los.K1 = s.mode == Mode::coastal ? 14.0 : 1.0;
-  s.los.K2 = s.mode == Mode::coastal ? 54.0 : 72.0;
-  return s;
-}
 Scenario lookahead_1p5L(Scenario s) {
   s.los.law = LosLaw::lookahead;
   s.los.lookahead_m = 1.5 * s.ship.length_m;
@@ -145,10 +139,10 @@ int main(int argc, char** argv) {
       const Scenario base = default_scenario(m);
       const opt::OptimResult tuned = tune(base, "ga", 1);
       std::vector<Row> rows;
-      rows.push_back(run("paper's gains", paper_gains(base)));
+      rows.push_back(run("paper's gains", with_paper_gains(base)));
       rows.push_back(run("1.5·L look-ahead", lookahead_1p5L(base)));
       rows.push_back(run("tuned (GA, seed 1)", at(base, tuned)));
-      Scenario stiff = paper_gains(base);
+      Scenario stiff = with_paper_gains(base);
       stiff.autopilot = {3.0, 200.0};
       rows.push_back(run("paper's gains, stiffer PD (kp 3, kd 200 s)", stiff));
       Scenario eq7 = lookahead_1p5L(base);

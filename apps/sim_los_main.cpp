@@ -35,7 +35,7 @@ Scenario resolve(const Flags& f) {
   std::optional<Mode> mode;
   if (!f.mode.empty()) mode = parse_mode(f.mode);  // CLI11 already checked the spelling
   Scenario sc = f.config.empty() ? default_scenario(mode.value_or(Mode::coastal)) : load_scenario_file(f.config, mode);
-  if (!f.law.empty()) sc.los.law = f.law == "paper" ? LosLaw::paper : f.law == "lookahead" ? LosLaw::lookahead : LosLaw::ilos;
+  if (!f.law.empty()) sc.los.law = *parse_law(f.law);  // CLI11 already checked the spelling
   if (f.K1) sc.los.K1 = *f.K1;
   if (f.K2) sc.los.K2 = *f.K2;
   if (f.lookahead_m) sc.los.lookahead_m = *f.lookahead_m;

@@ -43,14 +43,6 @@ std::string history_csv(const opt::OptimResult& r) {
   return o.str();
 }
 
-// The paper's own gains for the mode (seed 001): coastal (14, 54), ocean (1, 72).
-Scenario with_paper_gains(Scenario s) {
-  s.los.law = LosLaw::paper;
-  s.los.K1 = s.mode == Mode::coastal ? 14.0 : 1.0;
-  s.los.K2 = s.mode == Mode::coastal ? 54.0 : 72.0;
-  return s;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -92,7 +84,7 @@ int main(int argc, char** argv) {
   return run_guarded("tune-los", [&]() -> int {
     const Mode mode = *parse_mode(f.mode);
     Scenario sc = f.config.empty() ? default_scenario(mode) : load_scenario_file(f.config, mode);
-    if (!f.law.empty()) sc.los.law = f.law == "paper" ? LosLaw::paper : f.law == "lookahead" ? LosLaw::lookahead : LosLaw::ilos;
+    if (!f.law.empty()) sc.los.law = *parse_law(f.law);  // CLI11 already checked the spelling
     validate(sc);
     opt::LosTuningProblem problem(sc, sc.tuning.bounds, f.threads);
     const opt::RunRequest req{f.optimizer, f.seed, f.corridor_constraint};
@@ -127,7 +119,8 @@ int main(int argc, char** argv) {
     const Scenario best = problem.scenario_at(res.x);
     Trace trace;
     const RunResult<double> run = simulate(best, &trace);
-    const RunResult<double> paper = simulate(with_paper_gains(sc));
+    const Scenario paper_sc = with_paper_gains(sc);
+    const RunResult<double> paper = simulate(paper_sc);
     const double u = sc.ship.speed_mps;
 
     nlohmann::json warnings = nlohmann::json::array();
@@ -190,8 +183,8 @@ int main(int argc, char** argv) {
       doc["constraint_satisfied"] = constraint_m <= 1e-3;
     }
     doc["run"] = run_summary(best, run);
-    doc["paper_gains"] = {{"K1", with_paper_gains(sc).los.K1}, {"K2", with_paper_gains(sc).los.K2},
-                          {"lookahead_m", lookahead_distance(with_paper_gains(sc).los, u)}, {"J", paper.cost.J},
+    doc["paper_gains"] = {{"K1", paper_sc.los.K1}, {"K2", paper_sc.los.K2},
+                          {"lookahead_m", lookahead_distance(paper_sc.los, u)}, {"J", paper.cost.J},
                           {"tuned_J_le_paper_J", run.cost.J <= paper.cost.J}};
     nlohmann::json notes = nlohmann::json::array();
     if (sc.los.law == LosLaw::paper && sc.mode == Mode::coastal)

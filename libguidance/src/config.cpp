@@ -331,6 +331,13 @@ std::optional<Mode> parse_mode(const std::string& s) {
   return std::nullopt;
 }
 
+std::optional<LosLaw> parse_law(const std::string& s) {
+  if (s == "paper") return LosLaw::paper;
+  if (s == "lookahead") return LosLaw::lookahead;
+  if (s == "ilos") return LosLaw::ilos;
+  return std::nullopt;
+}
+
 void set_mode(Scenario& s, Mode m) {
   s.mode = m;
   s.criterion.penalty.enabled = (m == Mode::coastal);

@@ -83,8 +83,7 @@ double LosTuningProblem::constraint(std::span<const double> x) const {
 std::vector<std::pair<std::string, double>> LosTuningProblem::breakdown(std::span<const double> x) const {
   const NomotoPlant plant(ps_.scenario.ship);
   const RunResult<double> r = simulate<double>(ps_, plant, gains_at(x));
-  const LosGains<double> g = gains_at(x);
-  const double delta = ps_.scenario.los.law == LosLaw::paper ? g.K2 * plant.speed_mps() / g.K1 : g.lookahead_m;
+  const double delta = lookahead_distance(scenario_at(x).los, plant.speed_mps());
   return {{"J", r.cost.J},
           {"J_koyama", r.cost.J_koyama},
           {"penalty", r.cost.penalty},

@@ -33,6 +33,7 @@ class InputError : public std::runtime_error {
 };
 
 std::optional<Mode> parse_mode(const std::string& s);
+std::optional<LosLaw> parse_law(const std::string& s);  // paper, lookahead, ilos
 
 // Embedded default scenario of a mode (no file needed).
 Scenario default_scenario(Mode mode);

@@ -42,6 +42,15 @@ struct Scenario {
   std::int64_t steps() const { return std::llround(simulation.horizon_s / simulation.dt_s); }
 };
 
+// The paper's own gains for the scenario's mode (seed 001): coastal K1 = 14, K2 = 54;
+// ocean K1 = 1, K2 = 72; with the paper's law.
+inline Scenario with_paper_gains(Scenario s) {
+  s.los.law = LosLaw::paper;
+  s.los.K1 = s.mode == Mode::coastal ? 14.0 : 1.0;
+  s.los.K2 = s.mode == Mode::coastal ? 54.0 : 72.0;
+  return s;
+}
+
 inline const char* to_string(Mode m) { return m == Mode::coastal ? "coastal" : "ocean"; }
 inline const char* to_string(LosLaw l) {
   switch (l) {
