@@ -35,13 +35,12 @@ add_library(guidance
 add_library(guidance::guidance ALIAS guidance)
 
 # The SIMD batch kernels: one unit per instruction set (AVX2, AVX-512), chosen after a run-time
-# CPU check; vector sin/atan from glibc's libmvec (part of libc6, no extra package).
+# CPU check; sin/cos/atan are the lane templates of lane_math.hpp, the same as the scalar path's.
 if(GUIDANCE_SIMD)
   target_sources(guidance PRIVATE src/simd/batch_avx2.cpp src/simd/batch_avx512.cpp)
   set_source_files_properties(src/simd/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/simd/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma")
   target_compile_definitions(guidance PRIVATE GUIDANCE_SIMD=1)
-  target_link_libraries(guidance PUBLIC mvec)
 else()
   target_compile_definitions(guidance PRIVATE GUIDANCE_SIMD=0)
 endif()
@@ -53,6 +52,9 @@ target_link_libraries(guidance
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE yaml-cpp)
 target_compile_options(guidance PRIVATE -Wall -Wextra -Wpedantic)
+# No fused multiply-add contraction anywhere the physics templates are compiled (library, apps,
+# tests, consumers): the scalar reference and the SIMD kernels then round identically.
+target_compile_options(guidance PUBLIC -ffp-contract=off)
 set_target_properties(guidance PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME guidance)
 
 install(TARGETS guidance EXPORT guidanceTargets

@@ -6,7 +6,8 @@ set(GUIDANCE_UNIT_TESTS
   test_dynamics.cpp
   test_batch.cpp
   test_optimizers.cpp
-  test_route.cpp)
+  test_route.cpp
+  test_lane_math.cpp)
 if(GUIDANCE_WITH_CERES)
   list(APPEND GUIDANCE_UNIT_TESTS test_degeneracy_and_jet.cpp)  # needs ceres/jet.h
 endif()

@@ -65,7 +65,7 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
   }
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> k1(0.1, 30.0), k2(1.0, 100.0);
-  for (int variant = 0; variant < 5; ++variant) {
+  for (int variant = 0; variant < 6; ++variant) {
     Scenario sc = peer();
     if (variant == 1) set_mode(sc, Mode::ocean);
     if (variant == 2) sc = default_scenario(Mode::coastal);  // dt 0.1, rate limit on
@@ -74,7 +74,8 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
       sc.criterion.heading_error = HeadingErrorDef::desired_minus_heading;
       sc.criterion.penalty.form = PenaltyForm::linear;
     }
-    if (variant == 4) {  // a leg that is not due north, a current at an angle
+    if (variant == 5) sc = default_scenario(Mode::coastal);  // rate limit on, oblique leg below
+    if (variant >= 4) {  // a leg that is not due north, a current at an angle
       sc.route.waypoints = {{0, 0}, {14000, 9000}};
       sc.current.direction_deg = 130.0;
       sc.simulation.horizon_s = 600.0;
@@ -92,28 +93,26 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
     for (std::size_t i = 0; i < cands.size(); ++i) {
       INFO("variant " << variant << ", candidate " << i << ": K1 " << cands[i].K1 << ", K2 " << cands[i].K2);
       CHECK(fast1[i].cost.J == fast2[i].cost.J);  // identical at any thread count
-      // The kernel on plain doubles does the reference's arithmetic exactly when the
-      // leg runs north (Pe' = u*sin(psi - 0) + Vp is y'), so it matches bit for bit there.
-      if (variant != 4) CHECK(kernel[i].cost.J == ref[i].cost.J);
-      else CHECK(rel(kernel[i].cost.J, ref[i].cost.J) < 1e-12);
-      // libmvec's sin/atan differ from libm by up to 3 ulp. Where the loop is stable
-      // that stays at 1e-13; in the rudder-rate-limited limit cycles of Delta below the
-      // autopilot's stability limit (~68 m) or near it (< 100 m) with the steering gear's rate limit on,
-      // the switching of the limiter amplifies it to ~5e-11 (measured): 1e-9 there.
-      const double delta = cands[i].K2 * sc.ship.speed_mps / cands[i].K1;
-      const bool amplifying = sc.ship.rudder_rate_max_radps > 0.0 && sc.los.law == LosLaw::paper && delta < 100.0;
-      const double tol = amplifying ? 1e-9 : 1e-12;
-      CHECK(rel(fast1[i].cost.J, ref[i].cost.J) < tol);
-      CHECK(rel(avx2[i].cost.J, ref[i].cost.J) < tol);
-      CHECK(rel(fast1[i].cost.J_koyama, ref[i].cost.J_koyama) < tol);
-      CHECK(std::abs(fast1[i].metrics.final_cross_track_m - ref[i].metrics.final_cross_track_m) <
-            (amplifying ? 1e-6 : 1e-9) * (1 + std::abs(ref[i].metrics.final_cross_track_m)));
-      if (!amplifying) {
+      // Every kernel evaluates lane_math's sin/atan and the physics templates with the same
+      // operations as the reference (no FMA contraction), so where the cross-track form does the
+      // reference's arithmetic exactly (a north-running leg: Pe' = u*sin(psi - 0) + Vp is y') the
+      // results are bit-identical, limit cycles included.
+      if (variant < 4) {
+        CHECK(kernel[i].cost.J == ref[i].cost.J);
+        CHECK(fast1[i].cost.J == ref[i].cost.J);
+        CHECK(avx2[i].cost.J == ref[i].cost.J);
+        CHECK(fast1[i].cost.penalty == ref[i].cost.penalty);
+        CHECK(fast1[i].metrics.final_cross_track_m == ref[i].metrics.final_cross_track_m);
         CHECK(fast1[i].metrics.saturation_time_s == ref[i].metrics.saturation_time_s);
-        worst = std::max(worst, rel(fast1[i].cost.J, ref[i].cost.J));
       }
+      // On an oblique leg the kernel's Pe comes from Pe' = u*sin(psi - chi) + Vp and the
+      // reference's from rotating (x, y): equal in exact arithmetic, a few ulp apart in doubles.
+      worst = std::max({worst, rel(kernel[i].cost.J, ref[i].cost.J), rel(fast1[i].cost.J, ref[i].cost.J),
+                        rel(avx2[i].cost.J, ref[i].cost.J), rel(fast1[i].cost.J_koyama, ref[i].cost.J_koyama)});
+      CHECK(std::abs(fast1[i].metrics.final_cross_track_m - ref[i].metrics.final_cross_track_m) <
+            1e-9 * (1 + std::abs(ref[i].metrics.final_cross_track_m)));
     }
-    INFO("variant " << variant << " worst relative difference in J (non-amplifying candidates): " << worst);
+    INFO("variant " << variant << " worst relative difference in J: " << worst);
     CHECK(worst < 1e-12);
   }
 }

@@ -16,9 +16,13 @@ template <int N>
 struct Residuals {
   const LosTuningProblem* problem;
   Tracker* tracker;
+  std::int64_t budget;  // evaluations allowed in the whole run
 
   template <class T>
   bool operator()(const T* x, T* out) const {
+    // The budget is checked here, not only between iterations: an iteration can spend several
+    // evaluations, and a refused one is to Ceres a failed step, after which the callback stops it.
+    if (tracker->evaluations() >= budget) return false;
     std::vector<T> r;
     problem->residuals<T>(x, r);
     double J = 0.0;
@@ -59,7 +63,7 @@ template <int N>
 std::string solve_once(const LosTuningProblem& problem, const CeresOptions& o, Tracker& tracker, double* x) {
   ceres::Problem cp;
   auto* cost = new ceres::AutoDiffCostFunction<Residuals<N>, ceres::DYNAMIC, N>(
-      new Residuals<N>{&problem, &tracker}, static_cast<int>(problem.residual_count()));
+      new Residuals<N>{&problem, &tracker, o.max_evaluations}, static_cast<int>(problem.residual_count()));
   cp.AddResidualBlock(cost, nullptr, x);
   for (int i = 0; i < N; ++i) {
     cp.SetParameterLowerBound(x, i, problem.lower()[i]);

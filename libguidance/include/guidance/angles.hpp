@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "guidance/lanes.hpp"
+
 namespace guidance {
 
 inline constexpr double kPi = 3.14159265358979323846;
@@ -18,7 +20,7 @@ constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
 // and land the result one ulp below -pi; the final comparison puts it back.
 template <class S>
 S ssa(const S& a) {
-  using std::floor;
+  using lanes::floor;  // doubles: exact floor without a libm call; ceres::Jet and packs: their own
   S w = a - kTwoPi * floor((a + kPi) / kTwoPi);
   if (w < -kPi) w = w + kTwoPi;
   return w;

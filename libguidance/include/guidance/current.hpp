@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "guidance/angles.hpp"
+#include "guidance/lane_math.hpp"
 
 namespace guidance {
 
@@ -38,10 +39,8 @@ class CurrentModel {
   template <class S>
   CurrentVelocity<S> evaluate(const S& psi) const {
     if (frame_ == CurrentFrame::earth) return {S(north_), S(east_)};
-    using std::cos;
-    using std::sin;
     const S rel = beta_ - psi;  // eq. 6: the current's angle seen from the bow
-    return {speed_ * cos(rel), speed_ * sin(rel)};
+    return {speed_ * lane_cos(rel), speed_ * lane_sin(rel)};
   }
 
   CurrentFrame frame() const { return frame_; }

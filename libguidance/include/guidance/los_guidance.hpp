@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "guidance/lane_math.hpp"
+
 namespace guidance {
 
 enum class LosLaw {
@@ -40,17 +42,16 @@ struct LosGains {
 template <class S>
 S los_heading(LosLaw law, const LosGains<S>& g, double speed_mps, double path_course, const S& pe,
               const S& y_int) {
-  using std::atan;
   switch (law) {
     case LosLaw::paper: {
       // Computed as gain = K1/(K2*u) exactly as the peer does, so results match bit for bit.
       const S gain = g.K1 / (g.K2 * speed_mps);
-      return path_course + atan(-gain * pe);
+      return path_course + lane_atan(-gain * pe);
     }
     case LosLaw::lookahead:
-      return path_course + atan(-pe / g.lookahead_m);
+      return path_course + lane_atan(-pe / g.lookahead_m);
     case LosLaw::ilos:
-      return path_course - atan((pe + g.kappa * y_int) / g.lookahead_m);
+      return path_course - lane_atan((pe + g.kappa * y_int) / g.lookahead_m);
   }
   return S(path_course);
 }

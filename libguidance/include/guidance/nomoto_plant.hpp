@@ -39,10 +39,8 @@ class NomotoPlant {
   // psi' = r, r' = (K*delta - r)/T, x' = u*cos(psi) + Vc_n, y' = u*sin(psi) + Vc_e.
   template <class S>
   State<S> derivative(const State<S>& s, const S& delta, const CurrentModel& current) const {
-    using std::cos;
-    using std::sin;
     const CurrentVelocity<S> c = current.evaluate(s[2]);
-    return {u_ * cos(s[2]) + c.north, u_ * sin(s[2]) + c.east, s[3], (K_ * delta - s[3]) * inv_T_};
+    return {u_ * lane_cos(s[2]) + c.north, u_ * lane_sin(s[2]) + c.east, s[3], (K_ * delta - s[3]) * inv_T_};
   }
 
   template <class S>
@@ -84,8 +82,7 @@ class NomotoCrossTrackPlant {
 
   template <class S>
   State<S> derivative(const State<S>& s, const S& delta, const CurrentModel&) const {
-    using std::sin;
-    return {u_ * sin(s[1] - course_) + v_perp_, s[2], (K_ * delta - s[2]) * inv_T_};
+    return {u_ * lane_sin(s[1] - course_) + v_perp_, s[2], (K_ * delta - s[2]) * inv_T_};
   }
 
   double speed_mps() const { return u_; }

@@ -1,8 +1,8 @@
 // The batch kernel, written once over a lane type P (Pack4 for AVX2, Pack8 for
 // AVX-512, plain double for the scalar kernel): the shared templates (los_heading, pd_rudder_command,
 // apply_rudder_limits, rk4_step) on the cross-track form of the Nomoto plant, one
-// lane per candidate. Differences from the scalar path come only from libmvec's
-// sin/atan (at most 3-4 ulp from libm). Included by one unit per instruction set.
+// lane per candidate. sin/atan are lane_math's templates, the same operations as the scalar
+// path's, so on a north-running leg the kernels reproduce the reference bit for bit.
 #pragma once
 
 #include <omp.h>

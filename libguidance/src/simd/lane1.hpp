@@ -1,5 +1,5 @@
 // One candidate per "pack": plain double with the same helper names as Pack4 and
-// Pack8, so the batch kernel also compiles as a scalar kernel (no SIMD, libm's sin/atan).
+// Pack8, so the batch kernel also compiles as a scalar kernel (no SIMD; the same lane_math sin/atan).
 #pragma once
 
 #include <cmath>

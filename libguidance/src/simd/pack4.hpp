@@ -7,13 +7,7 @@
 #include <immintrin.h>
 
 #include "guidance/angles.hpp"
-
-extern "C" {
-// glibc's libmvec (part of libc6): vector sin/cos/atan, at most 4 ulp from libm.
-__m256d _ZGVdN4v_sin(__m256d);
-__m256d _ZGVdN4v_cos(__m256d);
-__m256d _ZGVdN4v_atan(__m256d);
-}
+#include "guidance/lane_math.hpp"
 
 namespace guidance::simd {
 
@@ -41,9 +35,9 @@ inline Pack4 operator/(double a, Pack4 b) { return Pack4(a) / b; }
 inline Pack4 operator-(Pack4 a) { return Pack4(_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))); }
 inline Pack4& operator+=(Pack4& a, Pack4 b) { return a = a + b; }
 
-inline Pack4 sin(Pack4 a) { return Pack4(_ZGVdN4v_sin(a.v)); }
-inline Pack4 cos(Pack4 a) { return Pack4(_ZGVdN4v_cos(a.v)); }
-inline Pack4 atan(Pack4 a) { return Pack4(_ZGVdN4v_atan(a.v)); }
+inline Pack4 sin(Pack4 a) { return poly_sin(a); }
+inline Pack4 cos(Pack4 a) { return poly_cos(a); }
+inline Pack4 atan(Pack4 a) { return poly_atan(a); }
 inline Pack4 floor(Pack4 a) { return Pack4(_mm256_floor_pd(a.v)); }
 inline Pack4 abs(Pack4 a) { return Pack4(_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)); }
 inline Pack4 sqrt(Pack4 a) { return Pack4(_mm256_sqrt_pd(a.v)); }

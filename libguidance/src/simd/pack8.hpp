@@ -7,13 +7,7 @@
 #include <immintrin.h>
 
 #include "guidance/angles.hpp"
-
-extern "C" {
-// glibc's libmvec (part of libc6): vector sin/cos/atan, at most 4 ulp from libm.
-__m512d _ZGVeN8v_sin(__m512d);
-__m512d _ZGVeN8v_cos(__m512d);
-__m512d _ZGVeN8v_atan(__m512d);
-}
+#include "guidance/lane_math.hpp"
 
 namespace guidance::simd {
 
@@ -41,9 +35,9 @@ inline Pack8 operator/(double a, Pack8 b) { return Pack8(a) / b; }
 inline Pack8 operator-(Pack8 a) { return Pack8(_mm512_xor_pd(a.v, _mm512_set1_pd(-0.0))); }
 inline Pack8& operator+=(Pack8& a, Pack8 b) { return a = a + b; }
 
-inline Pack8 sin(Pack8 a) { return Pack8(_ZGVeN8v_sin(a.v)); }
-inline Pack8 cos(Pack8 a) { return Pack8(_ZGVeN8v_cos(a.v)); }
-inline Pack8 atan(Pack8 a) { return Pack8(_ZGVeN8v_atan(a.v)); }
+inline Pack8 sin(Pack8 a) { return poly_sin(a); }
+inline Pack8 cos(Pack8 a) { return poly_cos(a); }
+inline Pack8 atan(Pack8 a) { return poly_atan(a); }
 inline Pack8 floor(Pack8 a) { return Pack8(_mm512_roundscale_pd(a.v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)); }
 inline Pack8 abs(Pack8 a) { return Pack8(_mm512_abs_pd(a.v)); }
 inline Pack8 sqrt(Pack8 a) { return Pack8(_mm512_sqrt_pd(a.v)); }

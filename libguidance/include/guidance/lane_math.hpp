@@ -1,0 +1,208 @@
+// sin, cos and atan written once as templates over a "lane" type (double, or the SIMD packs of
+// the batch kernels), with only +, -, *, /, floor and lane-wise selects. The scalar reference path
+// and every batch kernel evaluate the same operations in the same order, so with floating-point
+// contraction off (the build sets -ffp-contract=off) their results are bit-identical; libm's and
+// libmvec's functions differ by a few ulp and that difference grows in rudder limit cycles.
+//
+// Accuracy (tested against libm): sin/cos within 2 ulp for |x| <= 1e5 (Cody-Waite reduction by
+// pi/2 in three parts, exact products for |x| < 2^26 * pi/2; beyond that the result stays in
+// [-1, 1] (r is clamped) and is deterministic but loses accuracy: such headings only occur in a diverged run);
+// atan within 3 ulp everywhere. NaN propagates; sin(+-inf) is NaN.
+//
+// ceres::Jet (and any other scalar) goes through lane_sin/lane_cos/lane_atan to its own overloads,
+// so derivatives stay exact.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include "guidance/lanes.hpp"
+
+namespace guidance {
+
+
+namespace lane_math_detail {
+
+constexpr double factorial(int n) { return n <= 1 ? 1.0 : n * factorial(n - 1); }  // exact to 22!
+constexpr double inv_factorial(int n) { return 1.0 / factorial(n); }
+
+// pi/2 = kHalfPi1 + kHalfPi2 + kHalfPi3: the first two hold 26 and 27 significant bits, so q * them
+// is exact for |q| < 2^26; the third is the rounding tail of the double nearest pi/2.
+inline constexpr double kHalfPi = 1.5707963267948966;
+inline constexpr double kHalfPi1 = std::bit_cast<double>(std::bit_cast<std::uint64_t>(kHalfPi) & ~((std::uint64_t{1} << 27) - 1));
+inline constexpr double kHalfPi2 = kHalfPi - kHalfPi1;
+inline constexpr double kHalfPi3 = 6.123233995736766e-17;
+inline constexpr double kTwoOverPi = 0.63661977236758134;
+
+// Taylor polynomials on |r| <= pi/4 (+ rounding); the first omitted terms are below 1e-19
+// relative, far under the rounding of the evaluation:
+//   sin r = r + r^3 * (-1/3! + r^2/5! - ... + r^14/17!)
+//   cos r = (1 - r^2/2) + r^4 * (1/4! - r^2/6! + ... - r^14/18!)
+// Both have eight coefficients (listed from the constant term up), so one evaluation with
+// per-lane coefficients computes the one each lane needs (half the work of both plus a select).
+// Estrin's scheme instead of Horner's: the sums at each level are independent, so the latency is
+// three multiply-add levels instead of seven (the physics chains four sines per step).
+inline constexpr double kSinCoef[8] = {-inv_factorial(3),  inv_factorial(5),   -inv_factorial(7),  inv_factorial(9),
+                                       -inv_factorial(11), inv_factorial(13),  -inv_factorial(15), inv_factorial(17)};
+inline constexpr double kCosCoef[8] = {inv_factorial(4),   -inv_factorial(6),  inv_factorial(8),   -inv_factorial(10),
+                                       inv_factorial(12),  -inv_factorial(14), inv_factorial(16),  -inv_factorial(18)};
+
+// c[0] + c[1] z + ... + c[7] z^7 by Estrin's scheme.
+template <class T>
+T estrin8(T z, const T (&c)[8]) {
+  const T z2 = z * z;
+  const T z4 = z2 * z2;
+  const T a = (c[0] + c[1] * z) + (c[2] + c[3] * z) * z2;
+  const T b = (c[4] + c[5] * z) + (c[6] + c[7] * z) * z2;
+  return a + b * z4;
+}
+
+// sin(r + k*pi/2) for the reduced r and the quadrant k in {0, 1, 2, 3}.
+template <class T>
+T by_quadrant(T r, T k) {
+  using lanes::floor;
+  using lanes::greater;
+  using lanes::select;
+  const auto odd = greater(k - 2.0 * floor(k * 0.5), T(0.5));  // quadrants 1 and 3 take the cosine
+  const T r2 = r * r;
+  T c[8];
+  for (int i = 0; i < 8; ++i) c[i] = select(odd, T(kSinCoef[i]), T(kCosCoef[i]));
+  const T p = estrin8(r2, c);
+  const T base = select(odd, r, 1.0 - 0.5 * r2);
+  const T scale = select(odd, r * r2, r2 * r2);
+  const T v = base + scale * p;
+  return select(greater(k, T(1.5)), v, -v);  // quadrants 2 and 3 change sign
+}
+
+// The same arithmetic for one double, with a branch instead of eight selects.
+inline double by_quadrant(double r, double k) {
+  const bool odd = k - 2.0 * lanes::floor(k * 0.5) > 0.5;
+  const double r2 = r * r;
+  const double p = estrin8(r2, odd ? kCosCoef : kSinCoef);
+  const double v = odd ? (1.0 - 0.5 * r2) + (r2 * r2) * p : r + (r * r2) * p;
+  return k > 1.5 ? -v : v;
+}
+
+template <class T>
+T sin_or_cos(T x, double quadrant_shift) {
+  using lanes::floor;
+  using lanes::greater;
+  using lanes::less;
+  using lanes::select;
+  const T q = floor(x * kTwoOverPi + 0.5);
+  T r = ((x - q * kHalfPi1) - q * kHalfPi2) - q * kHalfPi3;
+  // Beyond |x| ~ 1e8 the products stop being exact and r can leave [-pi/4, pi/4]; clamping keeps
+  // the result in [-1, 1] (such headings only come from a diverged run). A no-op below that.
+  r = select(greater(r, T(0.8)), r, T(0.8));
+  r = select(less(r, T(-0.8)), r, T(-0.8));
+  const T qs = q + quadrant_shift;
+  const T k = qs - 4.0 * floor(qs * 0.25);
+  return by_quadrant(r, k);
+}
+
+}  // namespace lane_math_detail
+
+template <class T>
+T poly_sin(T x) {
+  return lane_math_detail::sin_or_cos(x, 0.0);
+}
+
+template <class T>
+T poly_cos(T x) {
+  return lane_math_detail::sin_or_cos(x, 1.0);
+}
+
+namespace lane_math_detail {
+inline constexpr double kSqrt3 = 1.7320508075688772;
+inline constexpr double kTanPi12 = 0.26794919243112270;
+inline constexpr double kPi6 = 0.52359877559829887;
+
+// atan t for |t| <= tan(pi/12): t - t^3 * (1/3 - t^2/5 + ... - t^30/33), by Estrin's scheme in
+// four levels; omitted terms < 1e-19 relative.
+inline constexpr double kAtanCoef[16] = {1.0 / 3,   -1.0 / 5,  1.0 / 7,   -1.0 / 9,  1.0 / 11,  -1.0 / 13,
+                                         1.0 / 15,  -1.0 / 17, 1.0 / 19,  -1.0 / 21, 1.0 / 23,  -1.0 / 25,
+                                         1.0 / 27,  -1.0 / 29, 1.0 / 31,  -1.0 / 33};
+template <class T>
+T atan_poly(T t) {
+  const T z = t * t;
+  const T z2 = z * z;
+  const T z4 = z2 * z2;
+  const T z8 = z4 * z4;
+  const double* c = kAtanCoef;
+  auto pair = [&](int i) { return c[i] + c[i + 1] * z; };
+  const T lo = (pair(0) + pair(2) * z2) + (pair(4) + pair(6) * z2) * z4;
+  const T hi = (pair(8) + pair(10) * z2) + (pair(12) + pair(14) * z2) * z4;
+  return t - t * z * (lo + hi * z8);
+}
+}  // namespace lane_math_detail
+
+// atan: odd symmetry, atan(a) = pi/2 - atan(1/a) above 1, atan(a) = pi/6 + atan((a*sqrt3 - 1)/(a + sqrt3))
+// above tan(pi/12), then the series.
+template <class T>
+T poly_atan(T x) {
+  using lanes::greater;
+  using lanes::less;
+  using lanes::select;
+  using std::abs;
+  using namespace lane_math_detail;
+  const T a = abs(x);
+  const auto big = greater(a, T(1.0));
+  const T b = select(big, a, 1.0 / a);
+  const auto mid = greater(b, T(kTanPi12));
+  const T t = select(mid, b, (b * kSqrt3 - 1.0) / (b + kSqrt3));
+  T y = atan_poly(t);
+  y = select(mid, y, y + kPi6);
+  y = select(big, y, lane_math_detail::kHalfPi - y);
+  return select(less(x, T(0.0)), y, -y);
+}
+
+// The same arithmetic for one double, computing only the branch it takes (two divisions saved).
+inline double poly_atan(double x) {
+  using namespace lane_math_detail;
+  const double a = std::abs(x);
+  const bool big = a > 1.0;
+  const double b = big ? 1.0 / a : a;
+  const bool mid = b > kTanPi12;
+  double y = atan_poly(mid ? (b * kSqrt3 - 1.0) / (b + kSqrt3) : b);
+  if (mid) y = y + kPi6;
+  if (big) y = kHalfPi - y;
+  return x < 0.0 ? -y : y;
+}
+
+// The entry points the physics calls: plain doubles take the polynomials above, the packs
+// define sin/cos/atan as the same polynomials, ceres::Jet keeps its own (exact derivatives).
+// For |x| < 0.78 the reduction is the identity (q = 0, r = x, quadrant 0), so one double skips it:
+// the same operations as the general path, hence the same bits.
+inline double lane_sin(double x) {
+  if (std::abs(x) < 0.78) {
+    const double r2 = x * x;
+    return x + (x * r2) * lane_math_detail::estrin8(r2, lane_math_detail::kSinCoef);
+  }
+  return poly_sin(x);
+}
+inline double lane_cos(double x) {
+  if (std::abs(x) < 0.78) {  // quadrant 1 of the shifted argument, r = x: the cosine polynomial
+    const double r2 = x * x;
+    return (1.0 - 0.5 * r2) + (r2 * r2) * lane_math_detail::estrin8(r2, lane_math_detail::kCosCoef);
+  }
+  return poly_cos(x);
+}
+inline double lane_atan(double x) { return poly_atan(x); }
+template <class S>
+S lane_sin(const S& x) {
+  using std::sin;
+  return sin(x);
+}
+template <class S>
+S lane_cos(const S& x) {
+  using std::cos;
+  return cos(x);
+}
+template <class S>
+S lane_atan(const S& x) {
+  using std::atan;
+  return atan(x);
+}
+
+}  // namespace guidance

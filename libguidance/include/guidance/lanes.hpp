@@ -1,0 +1,27 @@
+// Lane helpers for plain doubles (select, comparisons, an exact floor without a libm call). The
+// SIMD packs define the same names in their own namespace, found by argument-dependent lookup, so
+// templates written with these names run on one double or on a pack of candidates.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace guidance {
+
+namespace lanes {
+// Lane helpers for plain doubles; the packs define the same names in their namespace (found by ADL).
+// floor without a libm call (baseline x86-64 has no roundsd): exact, so it equals std::floor and
+// the packs' floor bit for bit, sign of zero included.
+inline double floor(double x) {
+  if (!(std::abs(x) < 4.5e15)) return std::floor(x);  // already an integer, or inf / NaN
+  const double t = static_cast<double>(static_cast<std::int64_t>(x));  // rounds toward zero
+  return t > x ? t - 1.0 : std::copysign(t, x);
+}
+inline double select(bool mask, double a, double b) { return mask ? b : a; }  // mask lanes take b
+inline bool less(double a, double b) { return a < b; }
+inline bool greater(double a, double b) { return a > b; }
+inline bool greater_equal(double a, double b) { return a >= b; }
+inline bool less_equal(double a, double b) { return a <= b; }
+}  // namespace lanes
+
+}  // namespace guidance

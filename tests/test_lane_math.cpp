@@ -1,0 +1,93 @@
+// The lane templates of sin/cos/atan that the scalar reference and the SIMD kernels share:
+// accuracy against libm, the scalar fast paths equal to the general path bit for bit, the exact
+// floor, and non-finite inputs.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "guidance/lane_math.hpp"
+
+using namespace guidance;
+
+namespace {
+// Distance in units in the last place of the reference value.
+double ulps(double got, double ref) {
+  const double ulp = std::nextafter(std::abs(ref), std::numeric_limits<double>::infinity()) - std::abs(ref);
+  return std::abs(got - ref) / ulp;
+}
+}  // namespace
+
+TEST_CASE("lane sin and cos are within 2 ulp of libm for |x| <= 1e5, atan within 3 ulp", "[lane_math]") {
+  std::mt19937_64 rng(5);
+  double worst_sin = 0, worst_cos = 0, worst_atan = 0;
+  for (double range : {1.0, 10.0, 1e3, 1e5}) {
+    std::uniform_real_distribution<double> d(-range, range);
+    for (int i = 0; i < 200000; ++i) {
+      const double x = d(rng);
+      worst_sin = std::max(worst_sin, ulps(lane_sin(x), std::sin(x)));
+      worst_cos = std::max(worst_cos, ulps(lane_cos(x), std::cos(x)));
+      const double y = x * x * x;  // atan over many magnitudes
+      worst_atan = std::max(worst_atan, ulps(lane_atan(y), std::atan(y)));
+      worst_atan = std::max(worst_atan, ulps(lane_atan(1.0 / y), std::atan(1.0 / y)));
+    }
+  }
+  INFO("worst: sin " << worst_sin << ", cos " << worst_cos << ", atan " << worst_atan << " ulp");
+  CHECK(worst_sin <= 2.0);
+  CHECK(worst_cos <= 2.0);
+  CHECK(worst_atan <= 3.0);
+  // Values a tuner sees every step: exact where the function is.
+  CHECK(lane_sin(0.0) == 0.0);
+  CHECK(lane_cos(0.0) == 1.0);
+  CHECK(lane_atan(0.0) == 0.0);
+  CHECK(std::abs(lane_atan(1.0) - 0.78539816339744831) <= 1.2e-16);
+  CHECK(lane_atan(1e300) == Approx(1.5707963267948966).epsilon(1e-16));
+}
+
+TEST_CASE("the scalar fast paths do the general path's arithmetic bit for bit", "[lane_math]") {
+  // lane_sin/lane_cos skip the reduction for |x| < 0.78 and poly_atan(double) branches instead
+  // of selecting; the packs run the general templates, so these must agree exactly.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> small(-0.78, 0.78), wide(-50.0, 50.0);
+  int differ = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = i % 2 ? small(rng) : wide(rng);
+    differ += lane_sin(x) != poly_sin<double>(x);
+    differ += lane_cos(x) != poly_cos<double>(x);
+    differ += lane_atan(x) != poly_atan<double>(x);
+    differ += lane_atan(x * 1e-3) != poly_atan<double>(x * 1e-3);
+  }
+  CHECK(differ == 0);
+}
+
+TEST_CASE("the exact floor equals std::floor, sign of zero and non-finite values included", "[lane_math]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double x : {0.0, -0.0, 0.5, -0.5, -1.0, 1.0, -1e-300, 2.5, -2.5, 4.4e15, -4.4e15, 1e20, -1e20, inf, -inf}) {
+    INFO(x);
+    CHECK(lanes::floor(x) == std::floor(x));
+    CHECK(std::signbit(lanes::floor(x)) == std::signbit(std::floor(x)));
+  }
+  CHECK(std::isnan(lanes::floor(std::nan(""))));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> d(-1e6, 1e6);
+  int differ = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const double x = d(rng);
+    differ += lanes::floor(x) != std::floor(x);
+  }
+  CHECK(differ == 0);
+}
+
+TEST_CASE("non-finite inputs give NaN where libm does", "[lane_math]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(std::isnan(lane_sin(std::nan(""))));
+  CHECK(std::isnan(lane_sin(inf)));
+  CHECK(std::isnan(lane_cos(-inf)));
+  CHECK(std::isnan(lane_atan(std::nan(""))));
+  CHECK(lane_atan(inf) == Approx(1.5707963267948966).epsilon(1e-16));
+  CHECK(lane_atan(-inf) == Approx(-1.5707963267948966).epsilon(1e-16));
+  // Large arguments (a diverged run) stay bounded.
+  CHECK(std::abs(lane_sin(1e12)) <= 1.0);
+  CHECK(std::abs(lane_cos(-3e17)) <= 1.0);
+}
