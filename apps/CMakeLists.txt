@@ -22,3 +22,8 @@ target_link_libraries(bench-los PRIVATE guidance_apps_common guidance::optimizer
 add_executable(landscape-los landscape_los_main.cpp)
 target_link_libraries(landscape-los PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)
 install(TARGETS landscape-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(voyage voyage_main.cpp)
+target_link_libraries(voyage PRIVATE guidance_apps_common guidance::voyage CLI11::CLI11)
+target_compile_options(voyage PRIVATE -Wall -Wextra)
+install(TARGETS voyage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

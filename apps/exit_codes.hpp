@@ -9,10 +9,12 @@ inline constexpr int kExitFailure = 1;      // unexpected internal error
 inline constexpr int kExitBadConfig = 2;    // a config value or key is invalid (the message names it)
 inline constexpr int kExitBadInput = 3;     // an input file cannot be read or parsed
 inline constexpr int kExitOutputError = 4;  // an output file cannot be written
+inline constexpr int kExitRejected = 5;     // voyage decode --strict: some input was rejected
 inline constexpr int kExitInterrupted = 130;  // stopped by Ctrl-C (SIGINT)
 
 inline constexpr const char* kExitCodesHelp =
     "Exit codes: 0 ok; 1 internal error; 2 invalid config value or key; 3 unreadable input file;\n"
-    "4 output file not writable; 100-114 command-line usage errors (CLI11); 130 interrupted.";
+    "4 output file not writable; 5 (voyage decode --strict) input was rejected; 100-114 command-line usage\n"
+    "errors (CLI11); 130 interrupted.";
 
 }  // namespace guidance::apps

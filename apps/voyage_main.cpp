@@ -1,0 +1,210 @@
+// voyage: voyage-data tools. `voyage decode` turns NMEA 0183 and AIS logs into JSON lines.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "exit_codes.hpp"
+#include "guidance/version.hpp"
+#include "guidance/voyage/json_lines_writer.hpp"
+#include "guidance/voyage/voyage_decoder.hpp"
+#include "output_files.hpp"
+#include "run_guarded.hpp"
+
+using namespace guidance;
+using namespace guidance::voyage;
+
+namespace {
+
+struct DecodeFlags {
+  std::vector<std::string> files;
+  std::string jsonl, rejects, summary_json;
+  bool strict = false, quiet = false;
+  std::uint64_t timeout_lines = 50;
+};
+
+// Whole file (or stdin for "-") in memory: one read, then lines are views into it.
+std::string read_all(const std::string& path) {
+  std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError("cannot read input file '" + path + "'");
+  std::string data;
+  char buf[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
+  const bool failed = std::ferror(f);
+  if (f != stdin) std::fclose(f);
+  if (failed) throw InputError("error while reading '" + path + "'");
+  return data;
+}
+
+std::FILE* open_out(const std::string& path) {
+  if (path.empty() || path == "-") return stdout;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw apps::OutputError("cannot write '" + path + "'");
+  return f;
+}
+
+void drain(std::string& buf, std::FILE* f, const std::string& name) {
+  if (buf.empty()) return;
+  if (f && std::fwrite(buf.data(), 1, buf.size(), f) != buf.size()) throw apps::OutputError("write failed: " + name);
+  buf.clear();
+}
+
+// The summary of one input, as JSON (machine-readable) and as text on stderr.
+std::string summary_json(const std::string& file, const DecodeSummary& s) {
+  std::string j = "{\"file\":";
+  append_json_string(j, file);
+  j += ",\"lines\":" + std::to_string(s.lines) + ",\"sentences\":" + std::to_string(s.sentences) +
+       ",\"decoded_sentences\":" + std::to_string(s.decoded_sentences) + ",\"ais_messages\":" + std::to_string(s.ais_messages) +
+       ",\"own_ship_messages\":" + std::to_string(s.own_ship_messages) + ",\"nmea_records\":" + std::to_string(s.nmea_records) +
+       ",\"skipped\":" + std::to_string(s.skipped()) + ",\"rejected\":" + std::to_string(s.rejected());
+  auto reasons = [&](const char* key, const auto& arr) {
+    j += ",\"";
+    j += key;
+    j += "\":{";
+    bool first = true;
+    for (std::size_t i = 1; i < arr.size(); ++i) {
+      if (!arr[i]) continue;
+      if (!first) j += ',';
+      first = false;
+      append_json_string(j, to_string(static_cast<Reject>(i)));
+      j += ':' + std::to_string(arr[i]);
+    }
+    j += '}';
+  };
+  reasons("outcomes", s.outcomes);
+  j += ",\"tag_block_checksum_bad\":" + std::to_string(s.tag_block_checksum_bad);
+  j += ",\"sentence_types\":{";
+  auto types = s.sentence_types;
+  std::sort(types.begin(), types.end());
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    if (i) j += ',';
+    append_json_string(j, types[i].first);
+    j += ':' + std::to_string(types[i].second);
+  }
+  j += "},\"ais_types\":{";
+  bool first = true;
+  for (std::size_t t = 0; t < s.ais_types.size(); ++t) {
+    if (!s.ais_types[t]) continue;
+    if (!first) j += ',';
+    first = false;
+    j += '"' + std::to_string(t) + "\":" + std::to_string(s.ais_types[t]);
+  }
+  std::vector<std::uint32_t> mmsi(s.mmsis.begin(), s.mmsis.end());
+  std::sort(mmsi.begin(), mmsi.end());
+  j += "},\"mmsi_count\":" + std::to_string(mmsi.size()) + ",\"mmsis\":[";
+  for (std::size_t i = 0; i < mmsi.size(); ++i) j += (i ? "," : "") + std::to_string(mmsi[i]);
+  j += "],\"first_time\":";
+  if (s.first_time.empty()) j += "null";
+  else append_json_string(j, s.first_time);
+  j += ",\"last_time\":";
+  if (s.last_time.empty()) j += "null";
+  else append_json_string(j, s.last_time);
+  reasons("warnings", s.warnings);
+  j += '}';
+  return j;
+}
+
+void print_summary(const std::string& file, const DecodeSummary& s) {
+  std::cerr << "voyage decode: " << file << ": " << s.lines << " lines, " << s.sentences << " sentences: "
+            << s.decoded_sentences << " decoded (" << s.ais_messages << " AIS messages, " << s.nmea_records
+            << " NMEA records), " << s.skipped() << " skipped, " << s.rejected() << " rejected\n";
+  for (std::size_t i = 1; i < s.outcomes.size(); ++i)
+    if (s.outcomes[i])
+      std::cerr << "  " << (is_skip(static_cast<Reject>(i)) ? "skipped " : "rejected ") << to_string(static_cast<Reject>(i))
+                << ": " << s.outcomes[i] << "\n";
+  for (std::size_t i = 1; i < s.warnings.size(); ++i)
+    if (s.warnings[i])
+      std::cerr << "  accepted with warning "
+                << (static_cast<Reject>(i) == Reject::bad_checksum ? std::string_view("lowercase_checksum")
+                                                                  : to_string(static_cast<Reject>(i)))
+                << ": " << s.warnings[i] << "\n";
+  if (s.tag_block_checksum_bad) std::cerr << "  tag blocks with a bad checksum (flagged): " << s.tag_block_checksum_bad << "\n";
+  auto types = s.sentence_types;
+  std::sort(types.begin(), types.end(), [](auto& a, auto& b) { return a.second > b.second; });
+  std::cerr << "  sentence types:";
+  for (auto& [k, v] : types) std::cerr << " " << k << " " << v;
+  std::cerr << "\n";
+  if (s.ais_messages) {
+    std::cerr << "  AIS types:";
+    for (std::size_t t = 0; t < s.ais_types.size(); ++t)
+      if (s.ais_types[t]) std::cerr << " " << t << ":" << s.ais_types[t];
+    std::cerr << "; " << s.mmsis.size() << " MMSIs; " << s.own_ship_messages << " own-ship (VDO) messages\n";
+  }
+  if (!s.first_time.empty()) std::cerr << "  time span: " << s.first_time << " to " << s.last_time << "\n";
+}
+
+int run_decode(const DecodeFlags& f) {
+  std::FILE* out = open_out(f.jsonl);
+  std::FILE* rej = f.rejects.empty() ? nullptr : open_out(f.rejects);
+  std::FILE* sum = f.summary_json.empty() ? nullptr : open_out(f.summary_json);
+  std::uint64_t rejected = 0;
+  for (const std::string& file : f.files) {
+    const std::string data = read_all(file);
+    JsonLinesOptions wo;
+    if (f.files.size() > 1) wo.file = file;
+    wo.rejects = rej != nullptr;
+    JsonLinesWriter writer(wo);
+    DecoderOptions o;
+    o.strict = f.strict;
+    o.fragment_timeout_lines = f.timeout_lines;
+    VoyageDecoder decoder(writer, o);
+    std::size_t pos = 0;
+    while (pos < data.size()) {
+      std::size_t nl = data.find('\n', pos);
+      if (nl == std::string::npos) nl = data.size();
+      decoder.feed(std::string_view(data).substr(pos, nl - pos));
+      pos = nl + 1;
+      if (writer.records().size() > (1 << 20)) drain(writer.records(), out, f.jsonl);
+      if (writer.rejects().size() > (1 << 20)) drain(writer.rejects(), rej, f.rejects);
+    }
+    decoder.finish();
+    drain(writer.records(), out, f.jsonl);
+    drain(writer.rejects(), rej, f.rejects);
+    const DecodeSummary& s = decoder.summary();
+    rejected += s.rejected();
+    if (!f.quiet) print_summary(file, s);
+    if (sum) {
+      const std::string j = summary_json(file, s) + "\n";
+      std::fwrite(j.data(), 1, j.size(), sum);
+    }
+  }
+  for (std::FILE* fp : {out, rej, sum})
+    if (fp && fp != stdout && std::fclose(fp) != 0) throw apps::OutputError("closing an output file failed");
+  if (out == stdout) std::fflush(stdout);
+  return f.strict && rejected > 0 ? apps::kExitRejected : apps::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"voyage: voyage-data tools for NMEA 0183 and AIS logs (seed 002's data layer)."};
+  app.require_subcommand(1);
+  app.footer(std::string(apps::kExitCodesHelp) + "\nVersion " + kVersion + ".");
+  DecodeFlags f;
+  CLI::App* decode = app.add_subcommand("decode",
+      "Decode NMEA 0183 sentences and AIS messages (VDM/VDO, multi-fragment reassembly) to JSON lines.\n"
+      "One object per AIS message (gpsd's AIVDM field names and units, plus turn_raw; not-available values\n"
+      "are null) and per NMEA sentence (named fields with unit suffixes), in input order, each with\n"
+      "\"lines\": the 1-based input lines it came from. Every line is decoded, skipped (blank, '#' comment,\n"
+      "proprietary $P...) or rejected with a reason; a summary per file goes to stderr.\n"
+      "Example: voyage decode log.nmea --jsonl out.jsonl --rejects rejects.jsonl");
+  decode->add_option("files", f.files, "input logs ('-' for standard input)")->required();
+  decode->add_option("--jsonl", f.jsonl, "write the records here (default: standard output)");
+  decode->add_option("--rejects", f.rejects, "write one JSON object per rejected sentence here (line, reason, detail, text)");
+  decode->add_option("--summary-json", f.summary_json, "write each file's summary as one JSON line here");
+  decode->add_flag("--strict", f.strict,
+                   "reject what lenient mode accepts with a warning (missing checksum, '$AIVDM', extra AIS bits);\n"
+                   "exit code 5 when anything was rejected");
+  decode->add_option("--fragment-timeout-lines", f.timeout_lines,
+                     "drop a multi-fragment AIS message whose next fragment has not come within this many lines")
+      ->check(CLI::Range(1, 1000000));
+  decode->add_flag("--quiet", f.quiet, "no summary on stderr");
+  CLI11_PARSE(app, argc, argv);
+  return apps::run_guarded("voyage", [&] { return run_decode(f); });
+}

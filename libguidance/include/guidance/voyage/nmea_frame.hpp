@@ -1,0 +1,72 @@
+// NMEA 0183 framing: finds the sentences in one input line (noise, a logger's time stamp,
+// concatenated sentences), and splits one sentence into tag block, address, fields, checksum and
+// trailer. Views point into the caller's line; nothing is copied.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "guidance/voyage/reject.hpp"
+
+namespace guidance::voyage {
+
+inline constexpr std::size_t kMaxFields = 64;  // data fields kept per sentence (XDR can be long)
+
+enum class Checksum : std::uint8_t { ok, ok_lowercase, missing };
+
+// NMEA 4 tag block `\s:src,c:unix,g:n-m-id,...*hh\` in front of a sentence.
+struct TagBlock {
+  bool present = false;
+  bool checksum_ok = true;        // false: the block is kept but flagged (the sentence still decodes)
+  std::string_view source;        // s: (empty when absent)
+  std::optional<std::int64_t> unix_time_s;  // c: seconds (values above 1e11 are read as milliseconds)
+  std::string_view group;         // g: "n-m-id" of a multi-sentence group
+  std::string_view text;          // the whole block without the backslashes
+};
+
+struct Sentence {
+  char start = '$';               // '$' (parametric) or '!' (encapsulation)
+  std::string_view address;       // "GPGGA", "AIVDM", "PGHP"
+  std::string_view talker;        // "GP", "AI", "02", "--"; empty for proprietary
+  std::string_view formatter;     // "GGA"; for proprietary the rest after 'P'
+  bool proprietary = false;
+  Checksum checksum = Checksum::ok;
+  std::array<std::string_view, kMaxFields> fields{};  // data fields after the address
+  std::size_t field_count = 0;
+  bool fields_truncated = false;  // more than kMaxFields fields (the rest ignored)
+  std::string_view trailer;       // text after '*hh' (receiver metadata), not checked
+  std::string_view text;          // the sentence from its start character to the end of its checksum
+  TagBlock tag;
+};
+
+struct FrameOptions {
+  bool strict = false;            // missing checksums and '$' on VDM/VDO are rejects (else warnings)
+  std::size_t max_length = 1024;  // longest sentence accepted (the standard says 82; real AIS lines exceed it)
+};
+
+// One piece of a line: a sentence candidate with the text in front of it.
+struct LinePiece {
+  std::string_view prefix;        // text before the sentence (noise, a logger's time stamp), trimmed
+  std::string_view tag_block;     // "\...\" content without backslashes, when present
+  std::string_view sentence;      // from '$' / '!' to the end of its checksum or of the piece
+  std::string_view trailer;       // after the checksum up to the next sentence
+};
+
+// Splits a line into pieces; returns how many were written (at most `max`). A line with no
+// sentence start returns 0.
+std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max);
+
+// Frames one piece. `warning` is set when the sentence was accepted in lenient mode only
+// (missing checksum, '$' on an encapsulation sentence).
+Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sentence& out, Reject* warning);
+
+// Encapsulation sentences (carry six-bit payloads): VDM, VDO, TTD (and the other '!' formatters).
+bool is_encapsulation(std::string_view formatter);
+
+// Removes leading and trailing blanks, CR and LF.
+std::string_view trim(std::string_view s);
+
+}  // namespace guidance::voyage

@@ -1,0 +1,80 @@
+// Why a line, a sentence or a message was not decoded. Every input line ends either decoded or
+// with one of these; the decoder counts them and `voyage decode` reports the counts.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace guidance::voyage {
+
+enum class Reject : std::uint8_t {
+  none = 0,
+  // skipped, not rejected (counted, never an error in strict mode)
+  empty_line,          // nothing but blanks
+  comment,             // a line starting with '#' (test files, annotated logs)
+  proprietary,         // $P... : recognised and skipped
+  // framing
+  no_start,            // no '$' or '!' sentence start in the line (noise)
+  truncated,           // sentence ends before its checksum / required fields
+  bad_checksum,        // '*hh' does not match the XOR of the sentence
+  missing_checksum,    // no '*hh' (accepted with a warning in lenient mode)
+  bad_tag_block,       // tag block not closed or malformed
+  bad_address,         // talker/formatter not 5 characters of [A-Z0-9-] (or 'P' + maker)
+  wrong_start,         // '!' on a non-encapsulation sentence, '$' on VDM/VDO (strict mode)
+  too_long,            // more than the decoder's limit of characters (82 by the standard, we allow 256)
+  // sentence contents
+  unknown_sentence,    // a formatter we do not decode
+  too_few_fields,      // fewer fields than the formatter needs
+  bad_field,           // a field that is not a number, out of range, bad hemisphere, bad time
+  // AIS encapsulation
+  bad_fragment_field,  // fragment count / number / sequence id / fill bits not valid
+  bad_fill_bits,       // fill bits outside 0..5, or empty
+  illegal_character,   // payload character outside the six-bit armouring set
+  empty_payload,
+  orphan_fragment,     // a later fragment without its first, or not matching the one pending
+  incomplete_message,  // a multi-fragment message whose remaining fragments never came
+  payload_too_long,    // more bits than any AIS message (over our buffer)
+  too_short,           // fewer bits than the message type needs
+  unknown_type,        // message type 0 or above 27
+  count_                // number of reasons (keep last)
+};
+
+// Skipped lines are accounted for but are not errors.
+// A sentence with a valid frame but a formatter we have no decoder for (GSV, VLW, ...) is skipped
+// and counted by type, not rejected: the input is fine, we just do not read it.
+constexpr bool is_skip(Reject r) {
+  return r == Reject::empty_line || r == Reject::comment || r == Reject::proprietary || r == Reject::unknown_sentence;
+}
+
+constexpr std::string_view to_string(Reject r) {
+  switch (r) {
+    case Reject::none: return "none";
+    case Reject::empty_line: return "empty_line";
+    case Reject::comment: return "comment";
+    case Reject::no_start: return "no_start";
+    case Reject::truncated: return "truncated";
+    case Reject::bad_checksum: return "bad_checksum";
+    case Reject::missing_checksum: return "missing_checksum";
+    case Reject::bad_tag_block: return "bad_tag_block";
+    case Reject::bad_address: return "bad_address";
+    case Reject::wrong_start: return "wrong_start";
+    case Reject::too_long: return "too_long";
+    case Reject::unknown_sentence: return "unknown_sentence";
+    case Reject::proprietary: return "proprietary";
+    case Reject::too_few_fields: return "too_few_fields";
+    case Reject::bad_field: return "bad_field";
+    case Reject::bad_fragment_field: return "bad_fragment_field";
+    case Reject::bad_fill_bits: return "bad_fill_bits";
+    case Reject::illegal_character: return "illegal_character";
+    case Reject::empty_payload: return "empty_payload";
+    case Reject::orphan_fragment: return "orphan_fragment";
+    case Reject::incomplete_message: return "incomplete_message";
+    case Reject::payload_too_long: return "payload_too_long";
+    case Reject::too_short: return "too_short";
+    case Reject::unknown_type: return "unknown_type";
+    case Reject::count_: break;
+  }
+  return "unknown";
+}
+
+}  // namespace guidance::voyage

@@ -1,0 +1,182 @@
+// NMEA 0183 framing (see nmea_frame.hpp).
+#include "guidance/voyage/nmea_frame.hpp"
+
+#include <charconv>
+
+namespace guidance::voyage {
+
+namespace {
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+bool is_start(char c) { return c == '$' || c == '!' || c == '\\'; }
+
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  return -1;
+}
+
+std::uint8_t xor_of(std::string_view s) {
+  std::uint8_t x = 0;
+  for (char c : s) x ^= static_cast<std::uint8_t>(c);
+  return x;
+}
+
+bool address_char(char c) { return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-'; }
+
+// `\s:..,c:..,g:..*hh` (backslashes removed): its checksum covers the text before '*'.
+TagBlock parse_tag_block(std::string_view t) {
+  TagBlock tb;
+  tb.present = true;
+  tb.text = t;
+  const std::size_t star = t.rfind('*');
+  std::string_view body = t;
+  tb.checksum_ok = false;
+  if (star != std::string_view::npos && star + 3 == t.size()) {
+    const int h = hex_value(t[star + 1]), l = hex_value(t[star + 2]);
+    body = t.substr(0, star);
+    tb.checksum_ok = h >= 0 && l >= 0 && xor_of(body) == h * 16 + l;
+  }
+  while (!body.empty()) {
+    const std::size_t comma = body.find(',');
+    const std::string_view item = body.substr(0, comma);
+    body = comma == std::string_view::npos ? std::string_view{} : body.substr(comma + 1);
+    if (item.size() < 2 || item[1] != ':') continue;
+    const std::string_view v = item.substr(2);
+    if (item[0] == 's') tb.source = v;
+    if (item[0] == 'g') tb.group = v;
+    if (item[0] == 'c') {
+      std::int64_t c = 0;
+      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), c);
+      if (ec == std::errc() && p == v.data() + v.size()) tb.unix_time_s = c > 100000000000LL ? c / 1000 : c;
+    }
+  }
+  return tb;
+}
+
+}  // namespace
+
+std::string_view trim(std::string_view s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && is_blank(s[b])) ++b;
+  while (e > b && is_blank(s[e - 1])) --e;
+  return s.substr(b, e - b);
+}
+
+bool is_encapsulation(std::string_view f) {
+  return f == "VDM" || f == "VDO" || f == "TTD" || f == "ABM" || f == "BBM" || f == "AIR" || f == "ABK" || f == "TUT";
+}
+
+std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max) {
+  line = trim(line);
+  std::size_t n = 0, pos = 0;
+  while (pos < line.size() && n < max) {
+    std::size_t i = pos;
+    while (i < line.size() && !is_start(line[i])) ++i;
+    if (i == line.size()) {
+      if (n > 0) pieces[n - 1].trailer = trim(line.substr(pos));  // junk after the last sentence
+      break;
+    }
+    LinePiece piece;
+    piece.prefix = trim(line.substr(pos, i - pos));
+    std::size_t s = i;
+    if (line[i] == '\\') {
+      const std::size_t close = line.find('\\', i + 1);
+      if (close == std::string_view::npos) {  // an unclosed tag block: the frame reports it
+        piece.tag_block = line.substr(i + 1);
+        pieces[n++] = piece;
+        break;
+      }
+      piece.tag_block = line.substr(i + 1, close - i - 1);
+      s = close + 1;
+      if (s >= line.size() || (line[s] != '$' && line[s] != '!')) {  // a tag block with no sentence
+        pieces[n++] = piece;
+        pos = s;
+        continue;
+      }
+    }
+    std::size_t e = s + 1;
+    while (e < line.size() && !is_start(line[e]) && line[e] != '*') ++e;
+    std::size_t end = e;
+    if (e < line.size() && line[e] == '*') end = std::min(e + 3, line.size());
+    // Two hex digits at most belong to the checksum; a third character starts the trailer.
+    piece.sentence = line.substr(s, end - s);
+    std::size_t next = end;
+    while (next < line.size() && !is_start(line[next])) ++next;
+    piece.trailer = trim(line.substr(end, next - end));
+    // "$$HEHDT...": a lone start character followed by another sentence is noise: resync.
+    const bool lone = piece.sentence.size() == 1 && piece.tag_block.empty() && next < line.size();
+    if (!lone) pieces[n++] = piece;
+    pos = next;
+  }
+  return n;
+}
+
+Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sentence& out, Reject* warning) {
+  out = Sentence{};
+  if (warning) *warning = Reject::none;
+  if (!piece.tag_block.empty()) out.tag = parse_tag_block(piece.tag_block);
+  if (piece.sentence.empty()) return piece.tag_block.empty() ? Reject::no_start : Reject::bad_tag_block;
+  const std::string_view s = piece.sentence;
+  if (s.size() > options.max_length) return Reject::too_long;
+  out.start = s[0];
+  out.text = s;
+  out.trailer = piece.trailer;
+  std::string_view body;
+  const std::size_t star = s.find('*');
+  if (star == std::string_view::npos) {
+    body = s.substr(1);
+    out.checksum = Checksum::missing;
+  } else {
+    if (star + 3 != s.size()) return Reject::truncated;  // '*' without two characters after it
+    const int h = hex_value(s[star + 1]), l = hex_value(s[star + 2]);
+    if (h < 0 || l < 0) return Reject::bad_checksum;
+    body = s.substr(1, star - 1);
+    if (xor_of(body) != h * 16 + l) return Reject::bad_checksum;
+    const bool lower = (s[star + 1] >= 'a' && s[star + 1] <= 'f') || (s[star + 2] >= 'a' && s[star + 2] <= 'f');
+    out.checksum = lower ? Checksum::ok_lowercase : Checksum::ok;
+  }
+  const std::size_t comma = body.find(',');
+  out.address = body.substr(0, comma);
+  if (out.address.empty()) return body.empty() ? Reject::truncated : Reject::bad_address;
+  for (char c : out.address)
+    if (!address_char(c)) return Reject::bad_address;
+  if (out.address[0] == 'P') {
+    out.proprietary = true;
+    out.formatter = out.address.substr(1);
+  } else {
+    if (out.address.size() != 5) return Reject::bad_address;
+    out.talker = out.address.substr(0, 2);
+    out.formatter = out.address.substr(2);
+  }
+  // Split the data fields.
+  if (comma != std::string_view::npos) {
+    std::string_view rest = body.substr(comma + 1);
+    while (true) {
+      const std::size_t c = rest.find(',');
+      if (out.field_count == kMaxFields) {
+        out.fields_truncated = true;
+        break;
+      }
+      out.fields[out.field_count++] = rest.substr(0, c);
+      if (c == std::string_view::npos) break;
+      rest = rest.substr(c + 1);
+    }
+  }
+  if (out.checksum == Checksum::missing) {
+    if (options.strict) return Reject::missing_checksum;
+    if (warning) *warning = Reject::missing_checksum;
+  }
+  if (!out.proprietary) {
+    const bool encapsulation = is_encapsulation(out.formatter);
+    if (out.start == '!' && !encapsulation) return Reject::wrong_start;
+    if (out.start == '$' && (out.formatter == "VDM" || out.formatter == "VDO")) {
+      if (options.strict) return Reject::wrong_start;
+      if (warning && *warning == Reject::none) *warning = Reject::wrong_start;
+    }
+  }
+  return Reject::none;
+}
+
+}  // namespace guidance::voyage

@@ -1,0 +1,370 @@
+// The decoding pipeline (see voyage_decoder.hpp).
+#include "guidance/voyage/voyage_decoder.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <ctime>
+
+#include "guidance/voyage/ais_bits.hpp"
+
+namespace guidance::voyage {
+
+namespace {
+
+constexpr std::size_t idx(Reject r) { return static_cast<std::size_t>(r); }
+
+// A multi-fragment AIS message waiting for its next fragment. The key is what the standard
+// says identifies it: sentence (VDM/VDO), fragment count, sequence id and channel.
+struct Pending {
+  std::string formatter, seq, channel, talker, log_time;
+  unsigned count = 0, next = 0;
+  std::string payload;
+  std::vector<std::uint64_t> lines;
+  std::vector<std::string> texts;  // the fragments' lines, for the rejects report if it never completes
+  std::uint64_t first_line = 0;
+  TagBlock tag;
+  std::string tag_text;  // owns what `tag` points into
+  Reject warning = Reject::none;
+};
+
+bool digits_only(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (c < '0' || c > '9') return false;
+  return true;
+}
+
+// A time stamp a logger wrote in front of the sentence ("2014-08-01T00:00:00.285000Z ...").
+bool looks_like_time(std::string_view p) {
+  return p.size() >= 19 && digits_only(p.substr(0, 4)) && p[4] == '-' && p[7] == '-' && (p[10] == 'T' || p[10] == ' ');
+}
+
+std::string iso_from_unix(std::int64_t t) {
+  const std::time_t tt = static_cast<std::time_t>(t);
+  std::tm tm{};
+  if (!gmtime_r(&tt, &tm)) return {};
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// Watches the fields of an NMEA record for its UTC time, forwarding everything.
+class TimeWatch final : public FieldSink {
+public:
+  TimeWatch(FieldSink& next, std::string* utc) : next_(next), utc_(utc) {}
+  void integer(std::string_view k, std::int64_t v) override { next_.integer(k, v); }
+  void real(std::string_view k, double v, int d) override { next_.real(k, v, d); }
+  void text(std::string_view k, std::string_view v) override {
+    if (k == "utc") utc_->assign(v);
+    next_.text(k, v);
+  }
+  void boolean(std::string_view k, bool v) override { next_.boolean(k, v); }
+  void null(std::string_view k) override { next_.null(k); }
+  void text_list(std::string_view k, std::span<const std::string_view> v) override { next_.text_list(k, v); }
+
+private:
+  FieldSink& next_;
+  std::string* utc_;
+};
+
+}  // namespace
+
+std::uint64_t DecodeSummary::rejected() const {
+  std::uint64_t n = 0;
+  for (std::size_t i = 1; i < outcomes.size(); ++i)
+    if (!is_skip(static_cast<Reject>(i))) n += outcomes[i];
+  return n;
+}
+
+std::uint64_t DecodeSummary::skipped() const {
+  std::uint64_t n = 0;
+  for (std::size_t i = 1; i < outcomes.size(); ++i)
+    if (is_skip(static_cast<Reject>(i))) n += outcomes[i];
+  return n;
+}
+
+struct VoyageDecoder::Impl {
+  RecordSink& sink;
+  DecoderOptions options;
+  DecodeSummary& summary;
+  FrameOptions frame;
+  AisDecodeOptions ais;
+  NmeaDecodeOptions nmea;
+  std::vector<Pending> pending;
+  std::uint64_t line_no = 0;
+  std::string_view line_text;
+  AisBits bits;
+  std::string detail, utc;
+  std::size_t last_type = 0;  // cache for the sentence-type tally
+
+  Impl(RecordSink& s, DecoderOptions o, DecodeSummary& sum) : sink(s), options(o), summary(sum) {
+    frame.strict = o.strict;
+    frame.max_length = o.max_sentence_length;
+    ais.strict = o.strict;
+    nmea.strict = o.strict;
+  }
+
+  void note_time(std::string_view iso) {
+    if (iso.empty()) return;
+    if (summary.first_time.empty() || iso < summary.first_time) summary.first_time.assign(iso);
+    if (summary.last_time.empty() || iso > summary.last_time) summary.last_time.assign(iso);
+  }
+
+  void outcome(std::uint64_t line, Reject r, std::string_view why = {}) { outcome(line, r, why, line_text); }
+  void outcome(std::uint64_t line, Reject r, std::string_view why, std::string_view text) {
+    ++summary.outcomes[idx(r)];
+    sink.rejected({line, r, why, text});
+  }
+  void outcome_all(const Pending& p, Reject r, std::string_view why) {
+    for (std::size_t i = 0; i < p.lines.size(); ++i) outcome(p.lines[i], r, why, p.texts[i]);
+  }
+
+  void tally(std::string_view address) {
+    auto& t = summary.sentence_types;
+    if (last_type < t.size() && t[last_type].first == address) {
+      ++t[last_type].second;
+      return;
+    }
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i].first == address) {
+        ++t[i].second;
+        last_type = i;
+        return;
+      }
+    t.emplace_back(std::string(address), 1);
+    last_type = t.size() - 1;
+  }
+
+  void expire(bool all) {
+    for (std::size_t i = 0; i < pending.size();) {
+      if (all || line_no - pending[i].first_line >= options.fragment_timeout_lines) {
+        outcome_all(pending[i], Reject::incomplete_message, "fragments missing");
+        pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        ++i;
+      }
+    }
+  }
+
+  void feed(std::string_view raw) {
+    ++line_no;
+    ++summary.lines;
+    line_text = trim(raw);
+    if (!pending.empty()) expire(false);
+    if (line_text.empty()) return outcome(line_no, Reject::empty_line);
+    if (line_text[0] == '#') return outcome(line_no, Reject::comment);
+    LinePiece pieces[16];
+    const std::size_t n = split_line(line_text, pieces, 16);
+    if (n == 0) return outcome(line_no, Reject::no_start, "no '$' or '!' in the line");
+    for (std::size_t i = 0; i < n; ++i) sentence(pieces[i]);
+  }
+
+  void sentence(const LinePiece& piece) {
+    ++summary.sentences;
+    Sentence s;
+    Reject warning = Reject::none;
+    const Reject fr = frame_sentence(piece, frame, s, &warning);
+    if (fr != Reject::none) return outcome(line_no, fr);
+    tally(s.address);
+    if (s.proprietary) return outcome(line_no, Reject::proprietary);
+    const std::string_view log_time = looks_like_time(piece.prefix) ? piece.prefix : std::string_view{};
+    if (s.formatter == "VDM" || s.formatter == "VDO") return ais_fragment(s, warning, log_time);
+    if (s.start == '!') {
+      if (s.formatter == "TTD") return encapsulated_framing_only(s, warning, log_time);
+      return outcome(line_no, Reject::unknown_sentence, "encapsulation sentence without a decoder");
+    }
+    if (!is_known_formatter(s.formatter)) return outcome(line_no, Reject::unknown_sentence);
+    const std::uint64_t lines[1] = {line_no};
+    RecordHeader h;
+    h.kind = RecordKind::nmea;
+    h.lines = lines;
+    h.talker = s.talker;
+    h.sentence = s.formatter;
+    h.tag = s.tag.present ? &s.tag : nullptr;
+    h.log_time = log_time;
+    h.warning = warning;
+    sink.begin_record(h);
+    utc.clear();
+    TimeWatch watch(sink, &utc);
+    detail.clear();
+    const Reject r = decode_nmea_sentence(s.formatter, {s.fields.data(), s.field_count}, watch, &detail, nmea);
+    if (r != Reject::none) {
+      sink.cancel_record();
+      return outcome(line_no, r, detail);
+    }
+    sink.end_record();
+    accepted(s, warning, log_time);
+    note_time(utc);
+    ++summary.nmea_records;
+  }
+
+  void accepted(const Sentence& s, Reject warning, std::string_view log_time) {
+    ++summary.decoded_sentences;
+    if (warning != Reject::none) ++summary.warnings[idx(warning)];
+    if (s.checksum == Checksum::ok_lowercase) ++summary.warnings[idx(Reject::bad_checksum)];
+    if (s.tag.present) {
+      if (!s.tag.checksum_ok) ++summary.tag_block_checksum_bad;
+      if (s.tag.unix_time_s) note_time(iso_from_unix(*s.tag.unix_time_s));
+    }
+    if (!log_time.empty()) note_time(log_time);
+  }
+
+  // TTD (tracked target data): framing only; its payload has no decoder here.
+  void encapsulated_framing_only(const Sentence& s, Reject warning, std::string_view log_time) {
+    if (s.field_count < 5) return outcome(line_no, Reject::too_few_fields);
+    const std::uint64_t lines[1] = {line_no};
+    RecordHeader h;
+    h.lines = lines;
+    h.talker = s.talker;
+    h.sentence = s.formatter;
+    h.tag = s.tag.present ? &s.tag : nullptr;
+    h.log_time = log_time;
+    h.warning = warning;
+    sink.begin_record(h);
+    auto num = [&](std::string_view key, std::string_view v) {
+      int x = 0;
+      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+      if (ec == std::errc() && p == v.data() + v.size()) sink.integer(key, x);
+      else sink.null(key);
+    };
+    num("total_sentences", s.fields[0]);
+    num("sentence_number", s.fields[1]);
+    num("sequence_id", s.fields[2]);
+    sink.text("payload", s.fields[3]);
+    num("fill_bits", s.fields[4]);
+    sink.end_record();
+    accepted(s, warning, log_time);
+    ++summary.nmea_records;
+  }
+
+  void ais_fragment(const Sentence& s, Reject warning, std::string_view log_time) {
+    if (s.field_count < 6) return outcome(line_no, Reject::too_few_fields, "VDM/VDO needs 6 fields");
+    const std::string_view count_f = s.fields[0], number_f = s.fields[1], seq = s.fields[2], channel = s.fields[3],
+                           payload = s.fields[4], fill_f = s.fields[5];
+    if (count_f.size() != 1 || number_f.size() != 1 || !digits_only(count_f) || !digits_only(number_f))
+      return outcome(line_no, Reject::bad_fragment_field, "fragment count/number not a digit 1-9");
+    const unsigned count = static_cast<unsigned>(count_f[0] - '0'), number = static_cast<unsigned>(number_f[0] - '0');
+    if (count == 0 || number == 0 || number > count)
+      return outcome(line_no, Reject::bad_fragment_field, "fragment number outside 1..count");
+    if (!seq.empty() && !digits_only(seq)) return outcome(line_no, Reject::bad_fragment_field, "sequence id not a number");
+    if (fill_f.size() != 1 || fill_f[0] < '0' || fill_f[0] > '5')
+      return outcome(line_no, Reject::bad_fill_bits, "fill bits not a digit 0-5");
+    const unsigned fill = static_cast<unsigned>(fill_f[0] - '0');
+    if (payload.empty()) return outcome(line_no, Reject::empty_payload);
+    for (char c : payload)
+      if (dearmour(c) < 0) return outcome(line_no, Reject::illegal_character, "payload character outside the six-bit set");
+
+    if (count == 1) {
+      bits.clear();
+      if (const Reject r = bits.append(payload); r != Reject::none) return outcome(line_no, r);
+      bits.drop_fill(fill);
+      const std::uint64_t lines[1] = {line_no};
+      const Reject r = emit_ais(s.talker, s.formatter, channel, lines, s.tag.present ? &s.tag : nullptr, log_time, warning);
+      if (r != Reject::none) return outcome(line_no, r);
+      accepted(s, warning, log_time);
+      return;
+    }
+    auto same_key = [&](const Pending& p) {
+      return p.formatter == s.formatter && p.count == count && p.seq == seq && p.channel == channel;
+    };
+    auto it = std::find_if(pending.begin(), pending.end(), same_key);
+    if (number == 1) {
+      if (it != pending.end()) {  // the key is reused before the old message completed: that one is lost
+        outcome_all(*it, Reject::incomplete_message, "sequence id reused before completion");
+        pending.erase(it);
+      }
+      Pending p;
+      p.formatter = s.formatter;
+      p.seq = seq;
+      p.channel = channel;
+      p.talker = s.talker;
+      p.log_time = log_time;
+      p.count = count;
+      p.next = 2;
+      p.payload = payload;
+      p.lines = {line_no};
+      p.texts = {std::string(line_text)};
+      p.first_line = line_no;
+      p.warning = warning;
+      if (s.tag.present) {
+        p.tag_text = s.tag.text;
+        p.tag = s.tag;
+        // Re-point the views into the owned copy.
+        const char* base = s.tag.text.data();
+        auto rebase = [&](std::string_view v) {
+          return v.empty() ? v : std::string_view(p.tag_text.data() + (v.data() - base), v.size());
+        };
+        p.tag.text = p.tag_text;
+        p.tag.source = rebase(s.tag.source);
+        p.tag.group = rebase(s.tag.group);
+      }
+      pending.push_back(std::move(p));
+      accepted_fragment_pending(s, warning);
+      return;
+    }
+    if (it == pending.end() || it->next != number)
+      return outcome(line_no, Reject::orphan_fragment, "no pending first fragment with this count, sequence id and channel");
+    it->payload.append(payload);
+    it->lines.push_back(line_no);
+    it->texts.emplace_back(line_text);
+    ++it->next;
+    accepted_fragment_pending(s, warning);
+    if (number < count) return;
+    Pending done = std::move(*it);
+    pending.erase(it);
+    bits.clear();
+    if (const Reject r = bits.append(done.payload); r != Reject::none) return outcome_all(done, r, "");
+    bits.drop_fill(fill);
+    const Reject r = emit_ais(done.talker, done.formatter, done.channel, done.lines, done.tag.present ? &done.tag : nullptr,
+                              done.log_time, done.warning);
+    if (r != Reject::none) return outcome_all(done, r, "");
+    summary.decoded_sentences += done.lines.size();
+    if (done.tag.present) {
+      if (!done.tag.checksum_ok) ++summary.tag_block_checksum_bad;
+      if (done.tag.unix_time_s) note_time(iso_from_unix(*done.tag.unix_time_s));
+    }
+    if (!done.log_time.empty()) note_time(done.log_time);
+  }
+
+  // Warnings are counted per sentence when the sentence is read; the outcome when the message ends.
+  void accepted_fragment_pending(const Sentence& s, Reject warning) {
+    if (warning != Reject::none) ++summary.warnings[idx(warning)];
+    if (s.checksum == Checksum::ok_lowercase) ++summary.warnings[idx(Reject::bad_checksum)];
+  }
+
+  Reject emit_ais(std::string_view talker, std::string_view formatter, std::string_view channel,
+                  std::span<const std::uint64_t> lines, const TagBlock* tag, std::string_view log_time, Reject warning) {
+    RecordHeader h;
+    h.kind = RecordKind::ais;
+    h.lines = lines;
+    h.talker = talker;
+    h.sentence = formatter;
+    h.channel = channel;
+    h.tag = tag;
+    h.log_time = log_time;
+    h.warning = warning;
+    sink.begin_record(h);
+    const Reject r = decode_ais(bits, sink, ais);
+    if (r != Reject::none) {
+      sink.cancel_record();
+      return r;
+    }
+    sink.end_record();
+    ++summary.ais_messages;
+    const std::uint64_t type = bits.u(0, 6);
+    if (type < summary.ais_types.size()) ++summary.ais_types[type];
+    summary.mmsis.insert(static_cast<std::uint32_t>(bits.u(8, 30)));
+    if (formatter == "VDO") ++summary.own_ship_messages;
+    return Reject::none;
+  }
+};
+
+VoyageDecoder::VoyageDecoder(RecordSink& sink, DecoderOptions options)
+    : impl_(std::make_unique<Impl>(sink, options, summary_)) {}
+VoyageDecoder::~VoyageDecoder() = default;
+
+void VoyageDecoder::feed(std::string_view line) { impl_->feed(line); }
+
+void VoyageDecoder::finish() { impl_->expire(true); }
+
+}  // namespace guidance::voyage
