@@ -180,6 +180,99 @@ int run_decode(const DecodeFlags& f) {
   return f.strict && rejected > 0 ? apps::kExitRejected : apps::kExitOk;
 }
 
+// Receives records and drops them: decoding alone, nothing formatted.
+class NullRecords final : public RecordSink {
+public:
+  std::uint64_t records = 0, fields = 0;  // kept so the work is not optimised away
+  void begin_record(const RecordHeader&) override { ++records; }
+  void end_record() override {}
+  void cancel_record() override { --records; }
+  void integer(std::string_view, std::int64_t) override { ++fields; }
+  void real(std::string_view, double, int) override { ++fields; }
+  void text(std::string_view, std::string_view) override { ++fields; }
+  void boolean(std::string_view, bool) override { ++fields; }
+  void null(std::string_view) override { ++fields; }
+  void text_list(std::string_view, std::span<const std::string_view>) override { ++fields; }
+};
+
+struct BenchFlags {
+  std::vector<std::string> files;
+  int repeat = 5;
+  std::string json;
+};
+
+// Decodes the files in memory `repeat` times with each sink; reports the best rate of each.
+int run_bench(const BenchFlags& f) {
+  std::vector<std::string> data;
+  for (const std::string& file : f.files) data.push_back(read_all(file));
+  auto pass = [&](RecordSink& sink, std::string* drain_buf, DecodeSummary& summary) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const std::string& d : data) {
+      VoyageDecoder decoder(sink, {});
+      std::size_t pos = 0;
+      while (pos < d.size()) {
+        std::size_t nl = d.find('\n', pos);
+        if (nl == std::string::npos) nl = d.size();
+        decoder.feed(std::string_view(d).substr(pos, nl - pos));
+        pos = nl + 1;
+        if (drain_buf && drain_buf->size() > (1 << 20)) drain_buf->clear();  // as if written out
+      }
+      decoder.finish();
+      summary = decoder.summary();
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  double best_null = 1e300, best_json = 1e300;
+  DecodeSummary summary;  // of the last file of a pass (unused beyond keeping the work)
+  std::uint64_t checksum = 0;
+  for (int r = 0; r < f.repeat; ++r) {
+    NullRecords null_sink;
+    best_null = std::min(best_null, pass(null_sink, nullptr, summary));
+    checksum += null_sink.fields;
+    JsonLinesWriter writer(JsonLinesOptions{"", false});
+    best_json = std::min(best_json, pass(writer, &writer.records(), summary));
+  }
+  std::uint64_t sentences = 0, ais_sentences = 0;
+  for (const std::string& d : data) {
+    for (std::size_t p = d.find('!'); p != std::string::npos; p = d.find('!', p + 1))
+      if (d.compare(p + 3, 3, "VDM") == 0 || d.compare(p + 3, 3, "VDO") == 0) ++ais_sentences;
+  }
+  // Sentences over all files (the summaries above are per file): one more untimed decode.
+  {
+    NullRecords n;
+    for (const std::string& d : data) {
+      VoyageDecoder decoder(n, {});
+      std::size_t pos = 0;
+      while (pos < d.size()) {
+        std::size_t nl = d.find('\n', pos);
+        if (nl == std::string::npos) nl = d.size();
+        decoder.feed(std::string_view(d).substr(pos, nl - pos));
+        pos = nl + 1;
+      }
+      decoder.finish();
+      sentences += decoder.summary().sentences;
+    }
+  }
+  std::string j = "{\"tool\":\"voyage bench\",\"version\":\"" + std::string(kVersion) + "\",\"files\":[";
+  for (std::size_t i = 0; i < f.files.size(); ++i) {
+    if (i) j += ',';
+    append_json_string(j, f.files[i]);
+  }
+  j += "],\"repeat\":" + std::to_string(f.repeat) + ",\"threads\":1,\"sentences\":" + std::to_string(sentences) +
+       ",\"ais_sentences\":" + std::to_string(ais_sentences) + ",\"decode_only_s\":";
+  append_json_number(j, best_null, 6);
+  j += ",\"decode_only_sentences_per_s\":";
+  append_json_number(j, sentences / best_null, 0);
+  j += ",\"decode_json_s\":";
+  append_json_number(j, best_json, 6);
+  j += ",\"decode_json_sentences_per_s\":";
+  append_json_number(j, sentences / best_json, 0);
+  j += ",\"fields_seen\":" + std::to_string(checksum / static_cast<std::uint64_t>(f.repeat)) + "}\n";
+  if (f.json.empty()) std::fwrite(j.data(), 1, j.size(), stdout);
+  else apps::write_file_atomically(f.json, j);
+  return apps::kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -205,6 +298,14 @@ int main(int argc, char** argv) {
                      "drop a multi-fragment AIS message whose next fragment has not come within this many lines")
       ->check(CLI::Range(1, 1000000));
   decode->add_flag("--quiet", f.quiet, "no summary on stderr");
+  BenchFlags b;
+  CLI::App* bench = app.add_subcommand("bench",
+      "Decoding throughput on one thread, in memory: decoding alone (records dropped) and decoding with\n"
+      "the JSON-lines formatting, best of --repeat passes; prints JSON (sentences/s).");
+  bench->add_option("files", b.files, "input logs")->required();
+  bench->add_option("--repeat", b.repeat, "passes per measurement")->check(CLI::Range(1, 1000));
+  bench->add_option("--json", b.json, "write the JSON here instead of standard output");
   CLI11_PARSE(app, argc, argv);
+  if (*bench) return apps::run_guarded("voyage", [&] { return run_bench(b); });
   return apps::run_guarded("voyage", [&] { return run_decode(f); });
 }

@@ -15,6 +15,8 @@ packages=(
   nlohmann-json3-dev     # nlohmann-json 3.11
   gnuplot-nox            # plots from committed scripts
   libomp-dev             # OpenMP runtime for clang builds (GCC brings libgomp)
+  clang                  # the fuzz build (libFuzzer is clang's)
+  libclang-rt-14-dev     # libFuzzer, ASan and UBSan runtimes for clang 14
 )
 
 missing=()

@@ -3,25 +3,30 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 
 namespace guidance::voyage {
 
 void append_json_string(std::string& out, std::string_view s) {
   static constexpr char hex[] = "0123456789abcdef";
   out += '"';
-  for (char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
+  // Most texts need no escape: append runs of plain characters at once.
+  std::size_t run = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x80 && c != '"' && c != '\\') continue;
+    out.append(s.data() + run, i - run);
+    run = i + 1;
     if (c == '"' || c == '\\') {
       out += '\\';
-      out += ch;
-    } else if (c < 0x20 || c >= 0x80) {
+      out += static_cast<char>(c);
+    } else {
       out += "\\u00";
       out += hex[c >> 4];
       out += hex[c & 15];
-    } else {
-      out += ch;
     }
   }
+  out.append(s.data() + run, s.size() - run);
   out += '"';
 }
 
@@ -35,7 +40,38 @@ void append_json_number(std::string& out, double v, int decimals) {
     return;
   }
   char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals < 0 ? 0 : decimals);
+  if (decimals < 0) decimals = 0;
+  // Fast path for the usual fields (a few decimals, moderate magnitude): scale, round to an
+  // integer and print its digits; libstdc++'s exact fixed-precision to_chars costs ~500
+  // instructions a call. Rounding can differ from it only on exact decimal ties, far below the
+  // field's resolution.
+  static constexpr std::int64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
+  if (decimals <= 9 && std::abs(v) < 1e9) {
+    const std::int64_t scale = kPow10[decimals];
+    const std::int64_t q = std::llround(v * static_cast<double>(scale));
+    std::uint64_t mag = static_cast<std::uint64_t>(q < 0 ? -q : q);
+    char* p = buf + sizeof buf;
+    int frac_digits = decimals;
+    // Fraction digits, dropping trailing zeros.
+    bool any = false;
+    for (int i = 0; i < frac_digits; ++i) {
+      const char d = static_cast<char>('0' + mag % 10);
+      mag /= 10;
+      if (d != '0' || any) {
+        *--p = d;
+        any = true;
+      }
+    }
+    if (any) *--p = '.';
+    do {
+      *--p = static_cast<char>('0' + mag % 10);
+      mag /= 10;
+    } while (mag);
+    if (q < 0) *--p = '-';
+    out.append(p, static_cast<std::size_t>(buf + sizeof buf - p));
+    return;
+  }
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
   char* end = res.ptr;
   if (decimals > 0) {
     while (end[-1] == '0') --end;
@@ -46,10 +82,31 @@ void append_json_number(std::string& out, double v, int decimals) {
   out += t;
 }
 
+// `,"key":` followed by a short value, built in one buffer and appended once (the keys are the
+// decoders' own identifiers, under 48 characters, and need no escaping).
+namespace {
+struct Piece {
+  char buf[112];
+  std::size_t n = 0;
+  Piece(std::string_view key) {
+    buf[n++] = ',';
+    buf[n++] = '"';
+    const std::size_t k = key.size() < 48 ? key.size() : 48;
+    std::memcpy(buf + n, key.data(), k);
+    n += k;
+    buf[n++] = '"';
+    buf[n++] = ':';
+  }
+  void add(std::string_view v) {
+    std::memcpy(buf + n, v.data(), v.size());
+    n += v.size();
+  }
+};
+}  // namespace
+
 void JsonLinesWriter::key(std::string_view k) {
-  records_ += ",\"";
-  records_ += k;  // keys are the decoders' own identifiers: no escaping needed
-  records_ += "\":";
+  const Piece p(k);
+  records_.append(p.buf, p.n);
 }
 
 void JsonLinesWriter::begin_record(const RecordHeader& h) {
@@ -114,9 +171,9 @@ void JsonLinesWriter::rejected(const RejectEvent& e) {
 }
 
 void JsonLinesWriter::integer(std::string_view k, std::int64_t v) {
-  key(k);
-  char buf[24];
-  records_.append(buf, static_cast<std::size_t>(std::to_chars(buf, buf + sizeof buf, v).ptr - buf));
+  Piece p(k);
+  p.n = static_cast<std::size_t>(std::to_chars(p.buf + p.n, p.buf + sizeof p.buf, v).ptr - p.buf);
+  records_.append(p.buf, p.n);
 }
 
 void JsonLinesWriter::real(std::string_view k, double v, int decimals) {
@@ -130,13 +187,15 @@ void JsonLinesWriter::text(std::string_view k, std::string_view v) {
 }
 
 void JsonLinesWriter::boolean(std::string_view k, bool v) {
-  key(k);
-  records_ += v ? "true" : "false";
+  Piece p(k);
+  p.add(v ? "true" : "false");
+  records_.append(p.buf, p.n);
 }
 
 void JsonLinesWriter::null(std::string_view k) {
-  key(k);
-  records_ += "null";
+  Piece p(k);
+  p.add("null");
+  records_.append(p.buf, p.n);
 }
 
 void JsonLinesWriter::text_list(std::string_view k, std::span<const std::string_view> values) {

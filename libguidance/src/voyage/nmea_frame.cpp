@@ -103,7 +103,17 @@ std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max
     // Two hex digits at most belong to the checksum; a third character starts the trailer.
     piece.sentence = line.substr(s, end - s);
     std::size_t next = end;
-    while (next < line.size() && !is_start(line[next])) ++next;
+    // After a sentence, a backslash starts a new piece only when it opens a closed tag block
+    // followed by a sentence ("\...\$..." / "\...\!..."). Otherwise it is trailer text: gpsd's
+    // sample.aivdm has lines ending in a literal "\x0d\x0a" after the checksum, which were
+    // rejected as bad_tag_block although gpsd decodes them (fix found by the conformance tests).
+    auto opens_tag_block = [&](std::size_t k) {
+      if (line[k] != '\\') return true;
+      const std::size_t close = line.find('\\', k + 1);
+      return close != std::string_view::npos && close + 1 < line.size() &&
+             (line[close + 1] == '$' || line[close + 1] == '!');
+    };
+    while (next < line.size() && !(is_start(line[next]) && opens_tag_block(next))) ++next;
     piece.trailer = trim(line.substr(end, next - end));
     // "$$HEHDT...": a lone start character followed by another sentence is noise: resync.
     const bool lone = piece.sentence.size() == 1 && piece.tag_block.empty() && next < line.size();

@@ -25,10 +25,28 @@ public:
   void clear() { size_ = 0; }
 
   std::size_t size() const { return size_; }
-  // Unsigned field of `len` <= 64 bits at `start`; bits past the end read as 0.
-  std::uint64_t u(std::size_t start, std::size_t len) const;
+  // Unsigned field of `len` <= 64 bits at `start`; bits past the end read as 0. Inline: the
+  // decoders call it with constant offsets some fifty times per message.
+  std::uint64_t u(std::size_t start, std::size_t len) const {
+    if (len == 0 || start >= size_) return 0;
+    if (len > 64) len = 64;
+    const std::size_t have = len < size_ - start ? len : size_ - start;  // bits that exist
+    const std::size_t idx = start >> 3;
+    const unsigned off = static_cast<unsigned>(start & 7);
+    std::uint64_t w = 0;  // big-endian load of 8 bytes (the buffer has 8 spare bytes at its end)
+    for (std::size_t i = 0; i < 8; ++i) w = (w << 8) | bytes_[idx + i];
+    w <<= off;
+    if (off + have > 64) w |= static_cast<std::uint64_t>(bytes_[idx + 8]) >> (8 - off);  // a 9th byte
+    const std::uint64_t v = w >> (64 - have);
+    return have == len ? v : v << (len - have);
+  }
   // Signed (two's complement) field.
-  std::int64_t s(std::size_t start, std::size_t len) const;
+  std::int64_t s(std::size_t start, std::size_t len) const {
+    if (len == 0) return 0;
+    if (len > 64) len = 64;
+    const unsigned shift = static_cast<unsigned>(64 - len);
+    return static_cast<std::int64_t>(u(start, len) << shift) >> shift;
+  }
   bool flag(std::size_t start) const { return u(start, 1) != 0; }
   // `nchars` six-bit characters from `start`; padding removed as gpsd does: the text ends at the
   // first '@', then trailing blanks are dropped.
@@ -38,7 +56,7 @@ public:
   std::string hex(std::size_t start, std::size_t len) const;
 
 private:
-  std::array<std::uint8_t, kMaxBits / 8> bytes_{};
+  std::array<std::uint8_t, kMaxBits / 8 + 9> bytes_{};  // + 9: u() may load past the last bit
   std::size_t size_ = 0;
 };
 
