@@ -49,6 +49,20 @@ std::FILE* open_out(const std::string& path) {
   return f;
 }
 
+// Feeds `data` line by line; `after_line` runs after each (e.g. to write buffers out).
+template <class AfterLine>
+void feed_lines(VoyageDecoder& decoder, std::string_view data, AfterLine&& after_line) {
+  std::size_t pos = 0;
+  while (pos < data.size()) {
+    std::size_t nl = data.find('\n', pos);
+    if (nl == std::string_view::npos) nl = data.size();
+    decoder.feed(data.substr(pos, nl - pos));
+    pos = nl + 1;
+    after_line();
+  }
+  decoder.finish();
+}
+
 void drain(std::string& buf, std::FILE* f, const std::string& name) {
   if (buf.empty()) return;
   if (f && std::fwrite(buf.data(), 1, buf.size(), f) != buf.size()) throw apps::OutputError("write failed: " + name);
@@ -154,16 +168,10 @@ int run_decode(const DecodeFlags& f) {
     o.strict = f.strict;
     o.fragment_timeout_lines = f.timeout_lines;
     VoyageDecoder decoder(writer, o);
-    std::size_t pos = 0;
-    while (pos < data.size()) {
-      std::size_t nl = data.find('\n', pos);
-      if (nl == std::string::npos) nl = data.size();
-      decoder.feed(std::string_view(data).substr(pos, nl - pos));
-      pos = nl + 1;
+    feed_lines(decoder, data, [&] {
       if (writer.records().size() > (1 << 20)) drain(writer.records(), out, f.jsonl);
       if (writer.rejects().size() > (1 << 20)) drain(writer.rejects(), rej, f.rejects);
-    }
-    decoder.finish();
+    });
     drain(writer.records(), out, f.jsonl);
     drain(writer.rejects(), rej, f.rejects);
     const DecodeSummary& s = decoder.summary();
@@ -209,15 +217,9 @@ int run_bench(const BenchFlags& f) {
     const auto t0 = std::chrono::steady_clock::now();
     for (const std::string& d : data) {
       VoyageDecoder decoder(sink, {});
-      std::size_t pos = 0;
-      while (pos < d.size()) {
-        std::size_t nl = d.find('\n', pos);
-        if (nl == std::string::npos) nl = d.size();
-        decoder.feed(std::string_view(d).substr(pos, nl - pos));
-        pos = nl + 1;
+      feed_lines(decoder, d, [&] {
         if (drain_buf && drain_buf->size() > (1 << 20)) drain_buf->clear();  // as if written out
-      }
-      decoder.finish();
+      });
       summary = decoder.summary();
     }
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -242,14 +244,7 @@ int run_bench(const BenchFlags& f) {
     NullRecords n;
     for (const std::string& d : data) {
       VoyageDecoder decoder(n, {});
-      std::size_t pos = 0;
-      while (pos < d.size()) {
-        std::size_t nl = d.find('\n', pos);
-        if (nl == std::string::npos) nl = d.size();
-        decoder.feed(std::string_view(d).substr(pos, nl - pos));
-        pos = nl + 1;
-      }
-      decoder.finish();
+      feed_lines(decoder, d, [] {});
       sentences += decoder.summary().sentences;
     }
   }

@@ -175,15 +175,7 @@ struct VoyageDecoder::Impl {
     }
     if (!is_known_formatter(s.formatter)) return outcome(line_no, Reject::unknown_sentence);
     const std::uint64_t lines[1] = {line_no};
-    RecordHeader h;
-    h.kind = RecordKind::nmea;
-    h.lines = lines;
-    h.talker = s.talker;
-    h.sentence = s.formatter;
-    h.tag = s.tag.present ? &s.tag : nullptr;
-    h.log_time = log_time;
-    h.warning = warning;
-    sink.begin_record(h);
+    sink.begin_record(nmea_header(s, lines, log_time, warning));
     utc.clear();
     TimeWatch watch(sink, &utc);
     detail.clear();
@@ -196,6 +188,19 @@ struct VoyageDecoder::Impl {
     accepted(s, warning, log_time);
     note_time(utc);
     ++summary.nmea_records;
+  }
+
+  static RecordHeader nmea_header(const Sentence& s, std::span<const std::uint64_t> lines, std::string_view log_time,
+                                  Reject warning) {
+    RecordHeader h;
+    h.kind = RecordKind::nmea;
+    h.lines = lines;
+    h.talker = s.talker;
+    h.sentence = s.formatter;
+    h.tag = s.tag.present ? &s.tag : nullptr;
+    h.log_time = log_time;
+    h.warning = warning;
+    return h;
   }
 
   void accepted(const Sentence& s, Reject warning, std::string_view log_time) {
@@ -213,14 +218,7 @@ struct VoyageDecoder::Impl {
   void encapsulated_framing_only(const Sentence& s, Reject warning, std::string_view log_time) {
     if (s.field_count < 5) return outcome(line_no, Reject::too_few_fields);
     const std::uint64_t lines[1] = {line_no};
-    RecordHeader h;
-    h.lines = lines;
-    h.talker = s.talker;
-    h.sentence = s.formatter;
-    h.tag = s.tag.present ? &s.tag : nullptr;
-    h.log_time = log_time;
-    h.warning = warning;
-    sink.begin_record(h);
+    sink.begin_record(nmea_header(s, lines, log_time, warning));
     auto num = [&](std::string_view key, std::string_view v) {
       int x = 0;
       const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
