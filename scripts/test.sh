@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs every test through ctest: a Release
 # build, then an AddressSanitizer + UndefinedBehaviorSanitizer build of the same tests.
-# --fast skips the sanitizer build.
+# then a bounded libFuzzer run (clang, ASan + UBSan) of the voyage decoders.
+# --fast skips the sanitizer build and the fuzz run.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
 bash "$root/scripts/install-deps.sh"
+# The NMEA/AIS conformance tests read ../shared/corpus; where it exists they must not skip.
+if [ -d "$root/../shared/corpus" ]; then export GUIDANCE_REQUIRE_CORPUS=1; fi
 
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$root/build" -j"$jobs"
@@ -14,7 +17,10 @@ ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
 if [ "${1:-}" != "--fast" ]; then
   cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGUIDANCE_SANITIZE=ON >/dev/null
   # Only what the tests run: the report, benchmark and landscape programs are not exercised there.
-  cmake --build "$root/build-asan" -j"$jobs" --target guidance_tests sim-los tune-los
+  cmake --build "$root/build-asan" -j"$jobs" --target guidance_tests voyage_tests sim-los tune-los voyage
   # The find_package test installs and rebuilds the project; it is covered by the Release pass.
   ASAN_OPTIONS=detect_leaks=1 ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" -E '^package\.'
+  # Framing, reassembly, AIS and NMEA decoders under libFuzzer for a bounded time; any crash,
+  # leak, sanitizer report or broken invariant fails the run.
+  bash "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-60}"
 fi

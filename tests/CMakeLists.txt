@@ -35,8 +35,20 @@ if(GUIDANCE_BUILD_APPS)
   add_test(NAME cli.sim-los COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_los_cli_test.sh $<TARGET_FILE:sim-los>)
   add_test(NAME cli.tune-los COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/tune_los_cli_test.sh
     $<TARGET_FILE:tune-los> $<TARGET_FILE:sim-los> ${PROJECT_SOURCE_DIR})
+  add_test(NAME cli.voyage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/voyage_cli_test.sh $<TARGET_FILE:voyage>)
 endif()
 
 # find_package(guidance) from an installed tree (needs the library built first).
 add_test(NAME package.find_package
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# NMEA 0183 / AIS conformance tests (tests/voyage): against ../shared/corpus, which may be
+# absent on a user's machine (the corpus tests then WARN and return).
+file(GLOB VOYAGE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voyage/*.cpp)
+add_executable(voyage_tests main.cpp ${VOYAGE_TEST_SOURCES})
+target_link_libraries(voyage_tests PRIVATE guidance::voyage Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_compile_definitions(voyage_tests PRIVATE GUIDANCE_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
+foreach(t IN LISTS VOYAGE_TEST_SOURCES)
+  get_filename_component(stem ${t} NAME_WE)
+  add_test(NAME voyage.${stem} COMMAND voyage_tests "--filenames-as-tags" "[#${stem}]")
+endforeach()

@@ -186,6 +186,10 @@ Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sente
       if (warning && *warning == Reject::none) *warning = Reject::wrong_start;
     }
   }
+  // IEC 61162-1 allows 82 characters including the start character and <CR><LF>. A longer
+  // sentence is still decoded but flagged with the warning too_long (synthetic_marine F04 expects
+  // "flag; parse known fields"), unless another warning already applies.
+  if (s.size() + 2 > 82 && warning && *warning == Reject::none) *warning = Reject::too_long;
   return Reject::none;
 }
 

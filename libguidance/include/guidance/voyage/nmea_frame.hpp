@@ -60,7 +60,8 @@ struct LinePiece {
 std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max);
 
 // Frames one piece. `warning` is set when the sentence was accepted in lenient mode only
-// (missing checksum, '$' on an encapsulation sentence).
+// (missing checksum, '$' on an encapsulation sentence), or, in both modes, to too_long when the
+// sentence is longer than the standard's 82 characters (with <CR><LF>) but within max_length.
 Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sentence& out, Reject* warning);
 
 // Encapsulation sentences (carry six-bit payloads): VDM, VDO, TTD (and the other '!' formatters).

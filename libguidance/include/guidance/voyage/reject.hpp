@@ -21,7 +21,8 @@ enum class Reject : std::uint8_t {
   bad_tag_block,       // tag block not closed or malformed
   bad_address,         // talker/formatter not 5 characters of [A-Z0-9-] (or 'P' + maker)
   wrong_start,         // '!' on a non-encapsulation sentence, '$' on VDM/VDO (strict mode)
-  too_long,            // more than the decoder's limit of characters (82 by the standard, we allow 256)
+  too_long,            // more than max_sentence_length characters (default 1024); as a warning: over
+                       // the standard's 82 (with <CR><LF>), decoded and flagged
   // sentence contents
   unknown_sentence,    // a formatter we do not decode
   too_few_fields,      // fewer fields than the formatter needs
