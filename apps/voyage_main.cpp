@@ -134,10 +134,7 @@ void print_summary(const std::string& file, const DecodeSummary& s) {
                 << ": " << s.outcomes[i] << "\n";
   for (std::size_t i = 1; i < s.warnings.size(); ++i)
     if (s.warnings[i])
-      std::cerr << "  accepted with warning "
-                << (static_cast<Reject>(i) == Reject::bad_checksum ? std::string_view("lowercase_checksum")
-                                                                  : to_string(static_cast<Reject>(i)))
-                << ": " << s.warnings[i] << "\n";
+      std::cerr << "  accepted with warning " << to_string(static_cast<Reject>(i)) << ": " << s.warnings[i] << "\n";
   if (s.tag_block_checksum_bad) std::cerr << "  tag blocks with a bad checksum (flagged): " << s.tag_block_checksum_bad << "\n";
   auto types = s.sentence_types;
   std::sort(types.begin(), types.end(), [](auto& a, auto& b) { return a.second > b.second; });
@@ -290,7 +287,7 @@ int main(int argc, char** argv) {
                    "reject what lenient mode accepts with a warning (missing checksum, '$AIVDM', extra AIS bits);\n"
                    "exit code 5 when anything was rejected");
   decode->add_option("--fragment-timeout-lines", f.timeout_lines,
-                     "drop a multi-fragment AIS message whose next fragment has not come within this many lines")
+                     "drop a multi-fragment AIS message when its next fragment has not come within this many lines\nafter the previous one (default 50)")
       ->check(CLI::Range(1, 1000000));
   decode->add_flag("--quiet", f.quiet, "no summary on stderr");
   BenchFlags b;

@@ -29,4 +29,8 @@ for f in sorted(src.glob("*/*")):
         put(b"\x00" + line)
 PY
 fi
-"$out/fuzz_voyage" -max_total_time="$seconds" -max_len=4096 -rss_limit_mb=2048 -print_final_stats=1 "$out/corpus" 2>&1 | tail -15
+# detect_stack_use_after_return: views into moved small strings are stack memory in the harness.
+ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1 \
+  "$out/fuzz_voyage" -max_total_time="$seconds" -max_len=4096 -rss_limit_mb=2048 -print_final_stats=1 "$out/corpus" \
+  > "$out/fuzz.log" 2>&1 || { tail -60 "$out/fuzz.log"; exit 1; }
+tail -8 "$out/fuzz.log"

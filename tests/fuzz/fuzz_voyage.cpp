@@ -11,6 +11,10 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
+#include "guidance/voyage/ais_bits.hpp"
+#include "guidance/voyage/ais_message.hpp"
 #include "guidance/voyage/json_lines_writer.hpp"
 #include "guidance/voyage/voyage_decoder.hpp"
 
@@ -46,14 +50,36 @@ void decode_stream(std::string_view in, bool strict) {
   std::uint64_t outcomes = 0;
   for (std::uint64_t n : s.outcomes) outcomes += n;
   check(s.sentences + sentence_less_lines == s.decoded_sentences + outcomes, "one outcome per sentence");
-  // Every record is one line of JSON.
-  std::size_t records = 0;
-  for (char c : writer.records()) records += c == '\n';
-  check(records == s.ais_messages + s.nmea_records, "one JSON line per record");
+  // Every record and every reject is one line of valid JSON.
+  auto lines_valid = [](const std::string& text) {
+    std::size_t n = 0, pos = 0;
+    while (pos < text.size()) {
+      const std::size_t nl = text.find('\n', pos);
+      check(nl != std::string::npos, "JSON lines end with a newline");
+      check(nlohmann::json::accept(std::string_view(text).substr(pos, nl - pos)), "every output line is valid JSON");
+      pos = nl + 1;
+      ++n;
+    }
+    return n;
+  };
+  check(lines_valid(writer.records()) == s.ais_messages + s.nmea_records, "one JSON line per record");
+  lines_valid(writer.rejects());
 }
 
-std::string vdm(std::string_view payload, int count, int number, int fill) {
-  std::string body = "AIVDM," + std::to_string(count) + "," + std::to_string(number) + ",3,A,";
+// The typed accessors the encounter analysis will use, on the same bits.
+void typed_access(std::string_view armoured, unsigned fill) {
+  AisBits bits;
+  if (bits.append(armoured) != Reject::none) return;
+  bits.drop_fill(fill);
+  CountingSink sink;
+  (void)decode_ais(bits, sink, {});
+  if (const auto p = position_report(bits)) check(p->mmsi == bits.u(8, 30), "position report MMSI");
+  if (const auto st = static_data(bits)) check(st->mmsi == bits.u(8, 30), "static data MMSI");
+}
+
+std::string vdm(std::string_view payload, int count, int number, int fill, int seq, char channel) {
+  std::string body = "AIVDM," + std::to_string(count) + "," + std::to_string(number) + "," + std::to_string(seq) + "," +
+                     channel + ",";
   body.append(payload);
   body += "," + std::to_string(fill);
   unsigned x = 0;
@@ -80,12 +106,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const int fragments = 1 + (data[0] >> 5) % 3;
   const int fill = (data[0] >> 1) % 6;
+  typed_access(payload, static_cast<unsigned>(fill));
+  // Two copies of the message, on two sequence ids, their fragments interleaved (the second's
+  // channel and a short tag block on its first fragment vary with the input).
+  const int seq2 = 1 + (size > 1 ? data[1] % 9 : 0);
+  const char ch2 = size > 2 && (data[2] & 1) ? 'B' : 'A';
   std::string stream;
   const std::size_t part = payload.size() / static_cast<std::size_t>(fragments) + 1;
   for (int i = 0; i < fragments; ++i) {
     const std::size_t b = std::min(payload.size(), static_cast<std::size_t>(i) * part);
     const std::size_t e = std::min(payload.size(), b + part);
-    stream += vdm(std::string_view(payload).substr(b, e - b), fragments, i + 1, i + 1 == fragments ? fill : 0) + "\n";
+    const std::string_view piece = std::string_view(payload).substr(b, e - b);
+    const int f = i + 1 == fragments ? fill : 0;
+    stream += vdm(piece, fragments, i + 1, f, 0, 'A') + "\n";
+    stream += std::string(i == 0 ? "\\s:X*00\\" : "") + vdm(piece, fragments, i + 1, f, seq2, ch2) + "\n";
   }
   decode_stream(stream, (data[0] & 16) != 0);
   return 0;

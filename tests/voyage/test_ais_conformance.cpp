@@ -307,7 +307,7 @@ TEST_CASE("malformed.nmea: every case gets its expected outcome, lenient and str
       only_reject(str, "missing_checksum");
     } else if (id == "M03") {  // lower-case hex: accepted in both modes, counted as a warning
       REQUIRE(recs.size() == 1);
-      CHECK(len.warning(Reject::bad_checksum) == 1);
+      CHECK(len.warning(Reject::lowercase_checksum) == 1);
       CHECK(ais_records(str).size() == 1);
     } else if (id == "M04") {  // truncated: no checksum and too few fields
       only_reject(len, "too_few_fields");

@@ -104,7 +104,7 @@ TEST_CASE("checksums: upper, lower, missing, bad", "[framing]") {
     for (const auto& o : {DecoderOptions{}, strict_options()}) {
       const Decoded d = decode_line(line, o);
       REQUIRE(d.records.size() == 1);
-      CHECK(d.warning(Reject::bad_checksum) == 1);
+      CHECK(d.warning(Reject::lowercase_checksum) == 1);
     }
   }
   SECTION("missing checksum: lenient decodes with a warning, strict rejects") {
@@ -317,16 +317,16 @@ TEST_CASE("reassembly: fragment time-out in lines (fragment_timeout_lines)", "[r
     DecoderOptions o;
     o.fragment_timeout_lines = timeout;
     INFO("timeout " << timeout);
-    // Part 2 arriving timeout-1 lines after part 1 still completes it...
+    // Part 2 arriving `timeout` lines after part 1 still completes it...
     std::vector<std::string> in_time = {part1("4")};
-    for (std::uint64_t i = 0; i + 2 < timeout; ++i) in_time.push_back(kHdt);
+    for (std::uint64_t i = 0; i + 1 < timeout; ++i) in_time.push_back(kHdt);
     in_time.push_back(part2("4"));
     const Decoded ok = decode_lines(in_time, o);
     CHECK(of_type(ok, 5).size() == 1);
     CHECK(ok.summary.rejected() == 0);
-    // ... timeout lines after, the first part has expired: incomplete + orphan.
+    // ... timeout + 1 lines after, the first part has expired: incomplete + orphan.
     std::vector<std::string> late = {part1("4")};
-    for (std::uint64_t i = 0; i + 1 < timeout; ++i) late.push_back(kHdt);
+    for (std::uint64_t i = 0; i < timeout; ++i) late.push_back(kHdt);
     late.push_back(part2("4"));
     const Decoded lost = decode_lines(late, o);
     CHECK(of_type(lost, 5).empty());
@@ -412,4 +412,45 @@ TEST_CASE("JSON-lines writer: every corpus record parses, numbers stay numbers",
   CHECK(files >= 20);
   CHECK(records > 20000);
   CHECK(numbers > 50000);
+}
+
+// Found in review: each of these once lost data or read freed memory.
+TEST_CASE("adversarial framing: long lines, many fields, short tag blocks on fragments", "[framing][review]") {
+  SECTION("more than 16 sentences on one line all decode") {
+    std::string line;
+    for (int i = 0; i < 40; ++i) line += kHdt;
+    const Decoded d = decode_line(line);
+    CHECK(d.records.size() == 40);
+    CHECK(d.summary.sentences == 40);
+    check_invariant(d);
+  }
+  SECTION("more fields than the framer keeps is a reject, not a silent cut") {
+    std::string body = "IIXDR";
+    for (int i = 0; i < 40; ++i) body += ",C,1.0,C,T" + std::to_string(i);
+    const Decoded d = decode_line(with_checksum(body, '$'));
+    CHECK(d.records.empty());
+    CHECK(reasons(d) == std::multiset<std::string>{"too_long"});
+  }
+  SECTION("a tag block too short for a heap allocation survives reassembly") {
+    // The pending message once kept views into a moved small string (ASan: use after return).
+    const Decoded d = decode_lines({tag_block("s:AB") + part1("2"), tag_block("s:CD") + part1("3"), part2("2"), part2("3")});
+    REQUIRE(of_type(d, 5).size() == 2);
+    CHECK(of_type(d, 5)[0]["tag_block"]["source"] == "AB");
+    CHECK(of_type(d, 5)[1]["tag_block"]["source"] == "CD");
+  }
+  SECTION("a number with more digits than any field resolution still writes valid JSON") {
+    const std::string line = with_checksum("HEHDT,0." + std::string(70, '0') + "1,T", '$');
+    guidance::voyage::JsonLinesWriter w;
+    guidance::voyage::VoyageDecoder dec(w);
+    dec.feed(line);
+    dec.finish();
+    REQUIRE(!w.records().empty());
+    const json j = json::parse(w.records());
+    CHECK(j["heading_true_deg"] == 0);
+  }
+  SECTION("fill bits on a fragment that is not the last are rejected") {
+    const Decoded d = decode_lines({fragment(2, 1, "5", "A", kPart1, 2), part2("5")});
+    CHECK(of_type(d, 5).empty());
+    CHECK(reasons(d) == std::multiset<std::string>{"bad_fill_bits", "orphan_fragment"});
+  }
 }

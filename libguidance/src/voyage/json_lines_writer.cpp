@@ -40,7 +40,14 @@ void append_json_number(std::string& out, double v, int decimals) {
     return;
   }
   char buf[64];
-  if (decimals < 0) decimals = 0;
+  // The decimals come from the input (an NMEA field's own digits): at most 12 are printed, and
+  // magnitudes that fixed notation cannot hold in the buffer use the shortest exact form.
+  decimals = decimals < 0 ? 0 : (decimals > 12 ? 12 : decimals);
+  if (!(std::abs(v) < 1e15)) {
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, r.ec == std::errc() ? static_cast<std::size_t>(r.ptr - buf) : 0);
+    return;
+  }
   // Fast path for the usual fields (a few decimals, moderate magnitude): scale, round to an
   // integer and print its digits; libstdc++'s exact fixed-precision to_chars costs ~500
   // instructions a call. Rounding can differ from it only on exact decimal ties, far below the
@@ -72,6 +79,10 @@ void append_json_number(std::string& out, double v, int decimals) {
     return;
   }
   const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  if (res.ec != std::errc()) {  // cannot happen below 1e15 with 12 decimals; never write garbage
+    out += "\"NaN\"";
+    return;
+  }
   char* end = res.ptr;
   if (decimals > 0) {
     while (end[-1] == '0') --end;

@@ -25,6 +25,8 @@ std::uint8_t xor_of(std::string_view s) {
 
 bool address_char(char c) { return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-'; }
 
+}  // namespace
+
 // `\s:..,c:..,g:..*hh` (backslashes removed): its checksum covers the text before '*'.
 TagBlock parse_tag_block(std::string_view t) {
   TagBlock tb;
@@ -55,7 +57,6 @@ TagBlock parse_tag_block(std::string_view t) {
   return tb;
 }
 
-}  // namespace
 
 std::string_view trim(std::string_view s) {
   std::size_t b = 0, e = s.size();
@@ -68,8 +69,9 @@ bool is_encapsulation(std::string_view f) {
   return f == "VDM" || f == "VDO" || f == "TTD" || f == "ABM" || f == "BBM" || f == "AIR" || f == "ABK" || f == "TUT";
 }
 
-std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max) {
+std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max, std::string_view* rest) {
   line = trim(line);
+  if (rest) *rest = {};
   std::size_t n = 0, pos = 0;
   while (pos < line.size() && n < max) {
     std::size_t i = pos;
@@ -120,10 +122,12 @@ std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max
     if (!lone) pieces[n++] = piece;
     pos = next;
   }
+  if (rest && n == max && pos < line.size()) *rest = line.substr(pos);
   return n;
 }
 
-Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sentence& out, Reject* warning) {
+Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sentence& out, Reject* warning,
+                      std::string* detail) {
   out = Sentence{};
   if (warning) *warning = Reject::none;
   if (!piece.tag_block.empty()) out.tag = parse_tag_block(piece.tag_block);
@@ -143,7 +147,13 @@ Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sente
     const int h = hex_value(s[star + 1]), l = hex_value(s[star + 2]);
     if (h < 0 || l < 0) return Reject::bad_checksum;
     body = s.substr(1, star - 1);
-    if (xor_of(body) != h * 16 + l) return Reject::bad_checksum;
+    if (const int x = xor_of(body); x != h * 16 + l) {
+      if (detail) {
+        static constexpr char hex[] = "0123456789ABCDEF";
+        *detail = std::string("checksum given ") + s[star + 1] + s[star + 2] + ", computed " + hex[x >> 4] + hex[x & 15];
+      }
+      return Reject::bad_checksum;
+    }
     const bool lower = (s[star + 1] >= 'a' && s[star + 1] <= 'f') || (s[star + 2] >= 'a' && s[star + 2] <= 'f');
     out.checksum = lower ? Checksum::ok_lowercase : Checksum::ok;
   }
@@ -166,8 +176,8 @@ Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sente
     while (true) {
       const std::size_t c = rest.find(',');
       if (out.field_count == kMaxFields) {
-        out.fields_truncated = true;
-        break;
+        if (detail) *detail = "more than " + std::to_string(kMaxFields) + " fields";
+        return Reject::too_long;
       }
       out.fields[out.field_count++] = rest.substr(0, c);
       if (c == std::string_view::npos) break;

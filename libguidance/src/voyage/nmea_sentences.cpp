@@ -928,8 +928,10 @@ Reject htc(Dec& d) {
   GV_TRY(d.number(10, "off_track_limit_nm", kNonNeg, off_track));
   GV_TRY(d.number(11, "commanded_track_deg", kDirection, track));
   GV_TRY(d.code(12, "heading_reference", kTrueMagnetic, href));
-  // Rudder to port is negative, as in RSA.
-  if (rudder.has == Has::value && dir.letter == 'L') rudder.v = -rudder.v;
+  // Rudder to port is negative, as in RSA; the letter gives the side, the number the magnitude
+  // (a signed number with a letter, "-5,L", is still 5 degrees to port).
+  if (rudder.has == Has::value && dir.letter == 'L') rudder.v = -std::abs(rudder.v);
+  if (rudder.has == Has::value && dir.letter == 'R') rudder.v = std::abs(rudder.v);
   d.put("override", override_in_use);
   d.put("commanded_rudder_deg", rudder);
   d.put("commanded_rudder_direction", dir);

@@ -21,9 +21,9 @@ struct Pending {
   std::string payload;
   std::vector<std::uint64_t> lines;
   std::vector<std::string> texts;  // the fragments' lines, for the rejects report if it never completes
-  std::uint64_t first_line = 0;
-  TagBlock tag;
-  std::string tag_text;  // owns what `tag` points into
+  std::uint64_t last_line = 0;  // line of the latest fragment (the time-out counts from it)
+  bool has_tag = false;
+  std::string tag_text;  // the first fragment's tag block, parsed again when the message is emitted
   Reject warning = Reject::none;
 };
 
@@ -83,6 +83,11 @@ std::uint64_t DecodeSummary::skipped() const {
   return n;
 }
 
+// Bounds that keep memory and time linear on adversarial input.
+constexpr std::size_t kMaxPending = 1000;   // multi-fragment messages waiting at once
+constexpr std::size_t kMaxKeptText = 2048;  // characters of a pending fragment's line kept for the rejects report
+constexpr std::size_t kMaxTypes = 256;      // distinct sentence addresses tallied; the rest count as "(other)"
+
 struct VoyageDecoder::Impl {
   RecordSink& sink;
   DecoderOptions options;
@@ -102,6 +107,15 @@ struct VoyageDecoder::Impl {
     frame.max_length = o.max_sentence_length;
     ais.strict = o.strict;
     nmea.strict = o.strict;
+  }
+
+  // A tag block's time counts for the time span only when its checksum holds and it lies in
+  // 1980-2100 (an unchecked c: field once gave a span to the year 3170843).
+  void note_tag(const TagBlock& tag) {
+    if (!tag.present) return;
+    if (!tag.checksum_ok) ++summary.tag_block_checksum_bad;
+    else if (tag.unix_time_s && *tag.unix_time_s >= 315532800 && *tag.unix_time_s < 4102444800)
+      note_time(iso_from_unix(*tag.unix_time_s));
   }
 
   void note_time(std::string_view iso) {
@@ -131,13 +145,19 @@ struct VoyageDecoder::Impl {
         last_type = i;
         return;
       }
+    if (t.size() >= kMaxTypes) address = "(other)";  // a flood of distinct addresses stays linear
+    if (!t.empty() && t.back().first == address) {
+      ++t.back().second;
+      last_type = t.size() - 1;
+      return;
+    }
     t.emplace_back(std::string(address), 1);
     last_type = t.size() - 1;
   }
 
   void expire(bool all) {
     for (std::size_t i = 0; i < pending.size();) {
-      if (all || line_no - pending[i].first_line >= options.fragment_timeout_lines) {
+      if (all || line_no - pending[i].last_line > options.fragment_timeout_lines) {
         outcome_all(pending[i], Reject::incomplete_message, "fragments missing");
         pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(i));
       } else {
@@ -154,17 +174,23 @@ struct VoyageDecoder::Impl {
     if (line_text.empty()) return outcome(line_no, Reject::empty_line);
     if (line_text[0] == '#') return outcome(line_no, Reject::comment);
     LinePiece pieces[16];
-    const std::size_t n = split_line(line_text, pieces, 16);
-    if (n == 0) return outcome(line_no, Reject::no_start, "no '$' or '!' in the line");
-    for (std::size_t i = 0; i < n; ++i) sentence(pieces[i]);
+    std::string_view rest = line_text;
+    bool any = false;
+    while (!rest.empty()) {  // more than 16 sentences on a line: split the rest again
+      const std::size_t n = split_line(rest, pieces, 16, &rest);
+      any = any || n > 0;
+      for (std::size_t i = 0; i < n; ++i) sentence(pieces[i]);
+    }
+    if (!any) return outcome(line_no, Reject::no_start, "no '$' or '!' in the line");
   }
 
   void sentence(const LinePiece& piece) {
     ++summary.sentences;
     Sentence s;
     Reject warning = Reject::none;
-    const Reject fr = frame_sentence(piece, frame, s, &warning);
-    if (fr != Reject::none) return outcome(line_no, fr);
+    detail.clear();
+    const Reject fr = frame_sentence(piece, frame, s, &warning, &detail);
+    if (fr != Reject::none) return outcome(line_no, fr, detail);
     tally(s.address);
     if (s.proprietary) return outcome(line_no, Reject::proprietary);
     const std::string_view log_time = looks_like_time(piece.prefix) ? piece.prefix : std::string_view{};
@@ -206,11 +232,8 @@ struct VoyageDecoder::Impl {
   void accepted(const Sentence& s, Reject warning, std::string_view log_time) {
     ++summary.decoded_sentences;
     if (warning != Reject::none) ++summary.warnings[idx(warning)];
-    if (s.checksum == Checksum::ok_lowercase) ++summary.warnings[idx(Reject::bad_checksum)];
-    if (s.tag.present) {
-      if (!s.tag.checksum_ok) ++summary.tag_block_checksum_bad;
-      if (s.tag.unix_time_s) note_time(iso_from_unix(*s.tag.unix_time_s));
-    }
+    if (s.checksum == Checksum::ok_lowercase) ++summary.warnings[idx(Reject::lowercase_checksum)];
+    note_tag(s.tag);
     if (!log_time.empty()) note_time(log_time);
   }
 
@@ -258,7 +281,7 @@ struct VoyageDecoder::Impl {
       bits.drop_fill(fill);
       const std::uint64_t lines[1] = {line_no};
       const Reject r = emit_ais(s.talker, s.formatter, channel, lines, s.tag.present ? &s.tag : nullptr, log_time, warning);
-      if (r != Reject::none) return outcome(line_no, r);
+      if (r != Reject::none) return outcome(line_no, r, detail);
       accepted(s, warning, log_time);
       return;
     }
@@ -266,10 +289,18 @@ struct VoyageDecoder::Impl {
       return p.formatter == s.formatter && p.count == count && p.seq == seq && p.channel == channel;
     };
     auto it = std::find_if(pending.begin(), pending.end(), same_key);
+    // Only the last fragment may end inside a character (checked after the key, so that a
+    // fragment of another message is reported as an orphan first).
+    const char* inner_fill = "fill bits on a fragment that is not the last";
     if (number == 1) {
+      if (fill != 0) return outcome(line_no, Reject::bad_fill_bits, inner_fill);
       if (it != pending.end()) {  // the key is reused before the old message completed: that one is lost
         outcome_all(*it, Reject::incomplete_message, "sequence id reused before completion");
         pending.erase(it);
+      }
+      if (pending.size() >= kMaxPending) {  // a stream of first fragments only: drop the oldest
+        outcome_all(pending.front(), Reject::incomplete_message, "too many messages pending");
+        pending.erase(pending.begin());
       }
       Pending p;
       p.formatter = s.formatter;
@@ -281,30 +312,22 @@ struct VoyageDecoder::Impl {
       p.next = 2;
       p.payload = payload;
       p.lines = {line_no};
-      p.texts = {std::string(line_text)};
-      p.first_line = line_no;
+      p.texts = {std::string(line_text.substr(0, kMaxKeptText))};
+      p.last_line = line_no;
       p.warning = warning;
-      if (s.tag.present) {
-        p.tag_text = s.tag.text;
-        p.tag = s.tag;
-        // Re-point the views into the owned copy.
-        const char* base = s.tag.text.data();
-        auto rebase = [&](std::string_view v) {
-          return v.empty() ? v : std::string_view(p.tag_text.data() + (v.data() - base), v.size());
-        };
-        p.tag.text = p.tag_text;
-        p.tag.source = rebase(s.tag.source);
-        p.tag.group = rebase(s.tag.group);
-      }
+      p.has_tag = s.tag.present;
+      if (s.tag.present) p.tag_text = s.tag.text;
       pending.push_back(std::move(p));
       accepted_fragment_pending(s, warning);
       return;
     }
     if (it == pending.end() || it->next != number)
       return outcome(line_no, Reject::orphan_fragment, "no pending first fragment with this count, sequence id and channel");
+    if (number < count && fill != 0) return outcome(line_no, Reject::bad_fill_bits, inner_fill);
     it->payload.append(payload);
     it->lines.push_back(line_no);
-    it->texts.emplace_back(line_text);
+    it->texts.emplace_back(line_text.substr(0, kMaxKeptText));
+    it->last_line = line_no;
     ++it->next;
     accepted_fragment_pending(s, warning);
     if (number < count) return;
@@ -313,21 +336,20 @@ struct VoyageDecoder::Impl {
     bits.clear();
     if (const Reject r = bits.append(done.payload); r != Reject::none) return outcome_all(done, r, "");
     bits.drop_fill(fill);
-    const Reject r = emit_ais(done.talker, done.formatter, done.channel, done.lines, done.tag.present ? &done.tag : nullptr,
+    // The tag block is parsed from the message's own copy: views into a moved string would dangle.
+    const TagBlock tag = done.has_tag ? parse_tag_block(done.tag_text) : TagBlock{};
+    const Reject r = emit_ais(done.talker, done.formatter, done.channel, done.lines, done.has_tag ? &tag : nullptr,
                               done.log_time, done.warning);
-    if (r != Reject::none) return outcome_all(done, r, "");
+    if (r != Reject::none) return outcome_all(done, r, detail);
     summary.decoded_sentences += done.lines.size();
-    if (done.tag.present) {
-      if (!done.tag.checksum_ok) ++summary.tag_block_checksum_bad;
-      if (done.tag.unix_time_s) note_time(iso_from_unix(*done.tag.unix_time_s));
-    }
+    note_tag(tag);
     if (!done.log_time.empty()) note_time(done.log_time);
   }
 
   // Warnings are counted per sentence when the sentence is read; the outcome when the message ends.
   void accepted_fragment_pending(const Sentence& s, Reject warning) {
     if (warning != Reject::none) ++summary.warnings[idx(warning)];
-    if (s.checksum == Checksum::ok_lowercase) ++summary.warnings[idx(Reject::bad_checksum)];
+    if (s.checksum == Checksum::ok_lowercase) ++summary.warnings[idx(Reject::lowercase_checksum)];
   }
 
   Reject emit_ais(std::string_view talker, std::string_view formatter, std::string_view channel,
@@ -345,6 +367,7 @@ struct VoyageDecoder::Impl {
     const Reject r = decode_ais(bits, sink, ais);
     if (r != Reject::none) {
       sink.cancel_record();
+      detail = "type " + std::to_string(bits.u(0, 6)) + ", " + std::to_string(bits.size()) + " bits";
       return r;
     }
     sink.end_record();

@@ -7,13 +7,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "guidance/voyage/reject.hpp"
 
 namespace guidance::voyage {
 
-inline constexpr std::size_t kMaxFields = 64;  // data fields kept per sentence (XDR can be long)
+inline constexpr std::size_t kMaxFields = 128;  // data fields per sentence; more is rejected (too_long)
 
 enum class Checksum : std::uint8_t { ok, ok_lowercase, missing };
 
@@ -36,7 +37,6 @@ struct Sentence {
   Checksum checksum = Checksum::ok;
   std::array<std::string_view, kMaxFields> fields{};  // data fields after the address
   std::size_t field_count = 0;
-  bool fields_truncated = false;  // more than kMaxFields fields (the rest ignored)
   std::string_view trailer;       // text after '*hh' (receiver metadata), not checked
   std::string_view text;          // the sentence from its start character to the end of its checksum
   TagBlock tag;
@@ -56,13 +56,19 @@ struct LinePiece {
 };
 
 // Splits a line into pieces; returns how many were written (at most `max`). A line with no
-// sentence start returns 0.
-std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max);
+// sentence start returns 0. When `max` pieces were written before the end, `*rest` is the part
+// of the line not yet split (call again on it), else empty.
+std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max, std::string_view* rest = nullptr);
+
+// Parses a tag block's text (without the backslashes); the views point into `text`.
+TagBlock parse_tag_block(std::string_view text);
 
 // Frames one piece. `warning` is set when the sentence was accepted in lenient mode only
 // (missing checksum, '$' on an encapsulation sentence), or, in both modes, to too_long when the
 // sentence is longer than the standard's 82 characters (with <CR><LF>) but within max_length.
-Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sentence& out, Reject* warning);
+// `detail`, when given, receives a short explanation of a reject (e.g. the checksum given and computed).
+Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sentence& out, Reject* warning,
+                      std::string* detail = nullptr);
 
 // Encapsulation sentences (carry six-bit payloads): VDM, VDO, TTD (and the other '!' formatters).
 bool is_encapsulation(std::string_view formatter);

@@ -37,6 +37,8 @@ enum class Reject : std::uint8_t {
   payload_too_long,    // more bits than any AIS message (over our buffer)
   too_short,           // fewer bits than the message type needs
   unknown_type,        // message type 0 or above 27
+  // warnings only (a sentence accepted as it is, the count reported)
+  lowercase_checksum,  // '*hh' in lower-case hex (the standard says upper case; devices vary)
   count_                // number of reasons (keep last)
 };
 
@@ -73,6 +75,7 @@ constexpr std::string_view to_string(Reject r) {
     case Reject::payload_too_long: return "payload_too_long";
     case Reject::too_short: return "too_short";
     case Reject::unknown_type: return "unknown_type";
+    case Reject::lowercase_checksum: return "lowercase_checksum";
     case Reject::count_: break;
   }
   return "unknown";
