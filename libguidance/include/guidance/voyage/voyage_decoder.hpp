@@ -1,7 +1,13 @@
 // The decoding pipeline for one input stream: lines -> framed sentences -> AIS fragment
 // reassembly -> AIS messages and typed NMEA sentences, written to a RecordSink in input order.
-// Every sentence ends decoded, skipped (blank, comment, proprietary) or rejected with a reason,
-// and the summary counts each outcome.
+// Every sentence ends decoded, skipped (blank, comment, proprietary, no decoder for its
+// formatter) or rejected with a reason, and the summary counts each outcome.
+//
+// Order: a record is written when its last sentence is read, so records are in the input order
+// of their last line (a multi-fragment AIS message comes after the single sentences between its
+// fragments). Rejects are reported when they are known: a fragment's `incomplete_message` only
+// when its message expires or the input ends, so the rejects stream is sorted by `line` only
+// within each kind of outcome.
 #pragma once
 
 #include <array>
