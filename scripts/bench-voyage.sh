@@ -76,7 +76,7 @@ L = [f"# `voyage decode` throughput ({stamp})\n",
      f"`voyage-vs-gpsdecode-{stamp}.csv`, `voyage-bench-{stamp}.json`, `voyage-bench-hakefjord-{stamp}.json`.\n",
      f"Input: every AIS sentence of the public corpora (gpsd sample, pyais, Signal K, the Hakefjord voyage; all types "
      f"1-27 in their real proportions, multi-part type 5) repeated to {sentences} sentences ({nbytes / 1e6:.1f} MB). "
-     f"Records written: ours {ours_n}, gpsdecode {gpsd_n} (gpsdecode also prints the type-0 and odd-length messages that we reject).\n",
+     f"Records written: ours {ours_n}, gpsdecode {gpsd_n} (gpsdecode drops some messages we decode, e.g. lengths it does not accept, and prints error lines for type 0).\n",
      "| target | measured | held |\n|---|---|---|",
      f"| decoding with JSON output >= 5x `gpsdecode -j`, same input, whole processes, output to /dev/null, runs alternated | "
      f"voyage decode median {statistics.median(ours):.3f} s, {gpsv if (gpsv:=gv) else 'gpsdecode'} median {statistics.median(gpsd):.3f} s: "
@@ -86,8 +86,10 @@ L = [f"# `voyage decode` throughput ({stamp})\n",
      f"In process, one thread: decoding with JSON formatting {b['decode_json_sentences_per_s'] / 1e6:.2f}e6 sentences/s. "
      f"The Hakefjord voyage log as it is (NMEA and AIS mixed, {h['sentences']} sentences): decoding alone "
      f"{h['decode_only_sentences_per_s'] / 1e6:.2f}e6, with JSON {h['decode_json_sentences_per_s'] / 1e6:.2f}e6 sentences/s.\n",
-     "What the time goes to (callgrind on 100 000 of these lines, before the last optimisations): bit-field reads, "
-     "JSON formatting of numbers (an integer path replaced libstdc++'s fixed-precision `to_chars`), de-armouring, framing. "
+     "Where the time went and what was done (callgrind, 100 000 of these lines): bit-field reads made inline, "
+     "de-armouring through a table and a bit accumulator, JSON numbers through an integer path instead of libstdc++'s "
+     "fixed-precision `to_chars` (~500 instructions a call), the record header reused while talker/sentence/channel "
+     "repeat, no 2 KB clear of the field views per sentence, the input file read into a buffer of its size. "
      "The two processes read the same file; ours holds it in memory whole (55 MB), gpsdecode streams it.\n"]
 open(f"{out}/README.md", "w").write("\n".join(L))
 print("\n".join(L))

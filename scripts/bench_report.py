@@ -15,7 +15,7 @@ py = [float(r["python_vec_wall_s"]) for r in rows]
 pyga = [float(r["python_vec_ga_wall_s"]) for r in rows]
 ratios = [p / c for p, c in zip(py, cpp)]
 b = {(x["path"], x["batch"], x["threads"]): x["ship_steps_per_s"] for x in d["batch"]}
-OPS = 280  # lane-operations per ship-step, counted from the kernel (see below)
+OPS = 400  # lane-operations per ship-step, counted from the kernel and lane_math.hpp (see the text)
 PEAK = 2 * 2.1e9 * 16
 
 
@@ -70,8 +70,10 @@ L.append(f"- GA population ({ps['generations']} generations, 2 threads): "
 L.append("## How close to the machine's limit\n")
 L.append("Operations one ship-step needs in the kernel (counted from its code, per lane): guidance 5 + atan, PD and `ssa` 12, "
          "steering gear 10, heading error 9, criterion and metrics about 25, RK4 on the cross-track plant 63 + 4 sin: about "
-         "124 arithmetic, compare and blend operations plus 4 sin and 1 atan. Counting a libmvec sin as about 30 and an atan "
-         f"as about 35 vector operations (an assumption, not a measurement) gives about {OPS} lane-operations per ship-step. "
+         "124 arithmetic, compare and blend operations plus 4 sin and 1 atan. The sin of `lane_math.hpp` is about 56 lane "
+         "operations (reduction 17, quadrant and coefficient selects 13, Estrin polynomial 16, recombination 10) and its "
+         "atan about 50 (reductions with two divisions 18, polynomial 30, selects 8), "
+         f"which gives about {OPS} lane-operations per ship-step. "
          f"At {f(s2)} ship-steps/s that is {s2 * OPS / 1e9:.0f} G lane-operations/s against a peak of "
          f"{PEAK / 1e9:.0f} G/s (2 Zen 4 cores x 2.1 GHz nominal x 16 double lane-operations per cycle: four 256-bit FP pipes, "
          f"FMA not counted as two): about {s2 * OPS / PEAK:.0%}. The VM hides the real clock and the hardware counters "
@@ -83,13 +85,17 @@ L.append("- **Cross-track form of the plant** (`NomotoCrossTrackPlant`): for a o
          "the reference's Pe, one sine per RK4 stage instead of a sincos, no leg-switching test. On a path running north it "
          "is the reference's arithmetic to the bit: the scalar kernel equals `simulate<double>` bitwise there (test_batch). "
          "Multi-leg routes, the paper-eq. 7 current and traces use the reference.")
-L.append("- **Vector sin/atan from glibc's libmvec** (part of libc6, no new package): up to 3 ulp from libm (measured over "
-         "4e6 arguments; about 60 % of sin values differ by >= 1 ulp). On the peer scenario, ILOS, the ocean mode and an "
-         "oblique leg, J agrees with the reference to < 1e-12 relative for all 41 random candidates of each case, for "
-         "both SIMD kernels (test_batch). With the steering gear's rate limit on (default coastal scenario, dt 0.1 s) and "
-         "Delta below ~100 m (at or near the autopilot's stability limit, rudder limit cycles) the limiter's switching "
-         "amplifies those ulps to up to 5e-11 relative: **the 1e-12 target is not met there**; the test asserts 1e-9 for "
-         "those candidates and says why.")
+L.append("- **One sin/cos/atan for every path** (`lane_math.hpp`): templates over the lane type (Cody-Waite reduction by "
+         "pi/2, Taylor coefficients evaluated by Estrin's scheme, with per-lane coefficient selects), used by the scalar "
+         "reference, the scalar kernel and both SIMD kernels, with floating-point contraction off everywhere. Accuracy "
+         "against libm: sin/cos within 2 ulp for |x| <= 1e5, atan within 3 ulp (test_lane_math, 1.6e6 arguments). Cost: "
+         "J moves from the libm-based values by ~1e-14 relative (the peer's reference table is still reproduced to "
+         "< 1e-9) and the SIMD kernels lost FMA contraction and libmvec's tuned code (about 10 % of their rate). Gain: on "
+         "every north-running scenario (peer, ocean, ILOS, default coastal with the rudder rate limit and its limit "
+         "cycles) the SIMD kernels equal the reference bit for bit for all 41 random candidates; on an oblique leg, where "
+         "the cross-track form rounds differently from rotating (x, y), the worst difference is 5e-13 relative with the "
+         "rate limit on and 2e-14 without (test_batch). Before (glibc's libmvec, up to 3 ulp from libm) rudder-rate "
+         "limit cycles amplified the ulps to 5e-11.")
 L.append("- The linear yaw dynamics are integrated by the same RK4 as the reference (not by their exact exponential), so "
          "the psi and r stages match it to the bit; the exponential would differ by RK4's own truncation error and save "
          "only a small part of the step next to the four sines.")

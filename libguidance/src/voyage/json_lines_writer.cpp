@@ -134,12 +134,25 @@ void JsonLinesWriter::begin_record(const RecordHeader& h) {
     records_.append(buf, static_cast<std::size_t>(std::to_chars(buf, buf + sizeof buf, h.lines[i]).ptr - buf));
   }
   records_ += ']';
-  text("talker", h.talker);
-  text("sentence", h.sentence);
-  if (h.kind == RecordKind::ais) {
-    text("channel", h.channel);
-    boolean("own_ship", h.sentence == "VDO");
+  // talker, sentence, channel and own_ship repeat from record to record: the last combination's
+  // JSON is kept and reused (a third of the formatting time of a position report otherwise).
+  if (h.kind != header_kind_ || h.talker != header_talker_ || h.sentence != header_sentence_ ||
+      h.channel != header_channel_) {
+    header_kind_ = h.kind;
+    header_talker_.assign(h.talker);
+    header_sentence_.assign(h.sentence);
+    header_channel_.assign(h.channel);
+    std::swap(records_, header_json_);
+    records_.clear();
+    text("talker", h.talker);
+    text("sentence", h.sentence);
+    if (h.kind == RecordKind::ais) {
+      text("channel", h.channel);
+      boolean("own_ship", h.sentence == "VDO");
+    }
+    std::swap(records_, header_json_);
   }
+  records_ += header_json_;
   if (h.tag) {
     records_ += ",\"tag_block\":{\"checksum_ok\":";
     records_ += h.tag->checksum_ok ? "true" : "false";

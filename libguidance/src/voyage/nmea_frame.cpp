@@ -128,7 +128,13 @@ std::size_t split_line(std::string_view line, LinePiece* pieces, std::size_t max
 
 Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sentence& out, Reject* warning,
                       std::string* detail) {
-  out = Sentence{};
+  // Reset everything but the fields array (2 KB; only the first field_count entries are read).
+  out.start = '$';
+  out.address = out.talker = out.formatter = out.trailer = out.text = {};
+  out.proprietary = false;
+  out.checksum = Checksum::ok;
+  out.field_count = 0;
+  out.tag = TagBlock{};
   if (warning) *warning = Reject::none;
   if (!piece.tag_block.empty()) out.tag = parse_tag_block(piece.tag_block);
   if (piece.sentence.empty()) return piece.tag_block.empty() ? Reject::no_start : Reject::bad_tag_block;

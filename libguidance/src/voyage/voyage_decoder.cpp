@@ -99,6 +99,7 @@ struct VoyageDecoder::Impl {
   std::uint64_t line_no = 0;
   std::string_view line_text;
   AisBits bits;
+  Sentence scratch;
   std::string detail, utc;
   std::size_t last_type = 0;  // cache for the sentence-type tally
 
@@ -186,7 +187,7 @@ struct VoyageDecoder::Impl {
 
   void sentence(const LinePiece& piece) {
     ++summary.sentences;
-    Sentence s;
+    Sentence& s = scratch;  // reused: frame_sentence resets it without clearing its 128 field views
     Reject warning = Reject::none;
     detail.clear();
     const Reject fr = frame_sentence(piece, frame, s, &warning, &detail);

@@ -41,6 +41,9 @@ private:
   JsonLinesOptions options_;
   std::string records_, rejects_;
   std::size_t mark_ = 0;
+  // The last record's header fields and their JSON (see begin_record).
+  RecordKind header_kind_ = RecordKind::nmea;
+  std::string header_talker_ = "\x01", header_sentence_, header_channel_, header_json_;
 };
 
 // Appends `s` as a JSON string (quotes, escapes, control characters as \u00XX; bytes >= 0x80 as
