@@ -70,6 +70,7 @@ add_library(guidance_voyage
   src/voyage/nmea_sentences.cpp
   src/voyage/ais_bits.cpp
   src/voyage/ais_message.cpp
+  src/voyage/ais_met_hydro.cpp
   src/voyage/voyage_decoder.cpp
   src/voyage/json_lines_writer.cpp)
 add_library(guidance::voyage ALIAS guidance_voyage)

@@ -3,6 +3,7 @@
 // the documented disagreements follow the README's right answer, and every hand-made malformed
 // case (malformed.expect.jsonl) gets its expected outcome, alone and as one stream.
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <set>
 
@@ -498,4 +499,120 @@ TEST_CASE("gpsd sample.aivdm as one stream: only the line without '!' is rejecte
   CHECK(buoy[0]["type"] == 21);
   CHECK(buoy[0]["name"] == "IBC G BUOY");
   CHECK(buoy[0]["lines"] == json::array({1080, 1081}));
+}
+
+namespace {
+
+// Met/hydro (8/1/11, 8/1/31): is a raw value (gpsd's -u form) "not available" or reserved, i.e.
+// null on our side? gpsd prints these as numbers (or "N/A"). Per IMO SN/Circ.236 (FID 11) and
+// SN.1/Circ.289 (FID 31).
+bool met_hydro_sentinel(int fid, const std::string& key, double raw) {
+  static const std::set<std::string> speeds = {"cspeed", "cspeed2", "cspeed3", "waveheight", "swellheight"};
+  static const std::set<std::string> dirs = {"wdir", "wgustdir", "cdir", "cdir2", "cdir3", "wavedir", "swelldir"};
+  if (speeds.count(key)) return raw > 251;
+  if (dirs.count(key)) return raw > 359;
+  if (key == "cdepth2" || key == "cdepth3") return raw > 30;
+  if (key == "waveperiod" || key == "swellperiod") return raw > 60;
+  if (key == "wspeed" || key == "wgust") return raw > 126;
+  if (key == "humidity") return raw > 100;
+  if (key == "pressure") return raw > 402;
+  if (key == "pressuretend" || key == "leveltrend" || key == "ice") return raw == 3;
+  if (key == "preciptype") return raw == 7;
+  if (key == "seastate") return raw > 12;
+  if (key == "salinity") return raw > 500;
+  if (fid == 31) {
+    if (key == "airtemp") return raw < -600 || raw > 600;
+    if (key == "dewpoint") return raw < -200 || raw > 500;
+    if (key == "visibility") return raw > 126;
+    if (key == "waterlevel") return raw > 4000;
+    if (key == "watertemp") return raw < -100 || raw > 500;
+  } else {
+    if (key == "airtemp") return raw > 1200;
+    if (key == "dewpoint") return raw > 700;
+    if (key == "visibility") return raw > 250;
+    if (key == "waterlevel") return raw > 500;
+    if (key == "watertemp") return raw > 600;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("met-hydro 8/1/11 and 8/1/31 fields match gpsd's decode, sentinels null", "[ais][corpus][met-hydro]") {
+  CORPUS_OR_SKIP(dir, "ais");
+  std::size_t fid11 = 0, fid31 = 0, fields = 0, nulls = 0;
+  for (const auto& f : truth_files(dir)) {
+    for (const auto& truth : read_jsonl(f)) {
+      const json g = truth.value("gpsd", json());
+      if (!g.is_object() || g.value("type", 0) != 8 || g.value("dac", 0) != 1) continue;
+      const int fid = g.value("fid", 0);
+      if (fid != 11 && fid != 31) continue;
+      (fid == 11 ? fid11 : fid31)++;
+      const json gu = truth.value("gpsd_u", json::object());
+      const auto recs = ais_records(decode_lines(sentences_of(truth)));
+      INFO(f.filename().string() << " case " << truth["case"] << ": " << truth["sentences"].dump());
+      REQUIRE(recs.size() == 1);
+      const json& ours = recs[0];
+      INFO("ours: " << ours.dump());
+      CHECK(ours["dac"] == 1);
+      CHECK(ours["fid"] == fid);
+      CHECK_FALSE(ours.contains("data"));
+      for (const auto& [key, want] : g.items()) {
+        if (key == "class" || key == "scaled" || key.ends_with("_text")) continue;
+        INFO("field " << key << ": gpsd " << want.dump() << ", raw " << gu.value(key, want).dump());
+        REQUIRE(ours.contains(key));
+        const json& got = ours[key];
+        ++fields;
+        const json raw = gu.value(key, want);  // gpsd_u holds the fields whose raw value differs
+        if ((want.is_string() && want == "N/A") || (raw.is_number() && met_hydro_sentinel(fid, key, raw.get<double>()))) {
+          ++nulls;
+          CHECK(got.is_null());
+        } else if (key == "pressuretend" || key == "leveltrend") {
+          CHECK(got == raw);  // our codes are gpsd's raw ones (its text labels are not used)
+        } else if (want.is_string() || want.is_boolean()) {
+          CHECK(got == want);  // timestamp "DDTHH:MMZ", accuracy, visgreater
+        } else if (key == "lat" || key == "lon") {
+          REQUIRE(got.is_number());  // 1/1000 minute; gpsd prints 4 decimals
+          CHECK(within(got.get<double>(), want.get<double>(), 1.0 / 60000.0 + 0.00005));
+        } else if (want.is_number_float()) {
+          REQUIRE(got.is_number());  // 0.1 resolution (water level 0.01 in FID 31, printed by gpsd to 0.1)
+          CHECK(within(got.get<double>(), want.get<double>(), 0.05));
+        } else {
+          REQUIRE(got.is_number());
+          CHECK(got.get<double>() == want.get<double>());
+        }
+      }
+    }
+  }
+  std::cout << "[ais met-hydro] " << fid11 << " FID 11 + " << fid31 << " FID 31 messages, " << fields
+            << " gpsd fields compared, " << nulls << " sentinels null\n";
+  CHECK(fid11 == 9);
+  CHECK(fid31 == 2);
+  CHECK(fields > 400);
+  CHECK(nulls > 200);
+
+  {  // the all-sentinel FID 31 test vector: every measurement null, day/hour/minute as integers
+    const json rec = decode_one("!AIVDO,1,1,5,A,8>jR06@0Gwli:QQUP3en?wvlFR06EuOwgwl?wnSwe7wvlOwwsAwwnSGmwvh0,0*51");
+    CHECK(rec["airtemp"].is_null());   // raw -1024
+    CHECK(rec["pressure"].is_null());  // raw 511
+    CHECK(rec["waterlevel"].is_null());  // raw 4001
+    CHECK(rec["visibility"].is_null());  // raw 127
+    CHECK(rec["wspeed"].is_null());      // raw 127
+    CHECK(rec["day"] == 29);
+    CHECK(rec["hour"] == 23);
+    CHECK(rec["minute"] == 24);
+  }
+  {  // a met/hydro payload too short for its layout stays data
+    // The FID 31 vector cut to 50 characters (300 bits, 244 after the FID; the layout needs 294).
+    std::string body = "AIVDO,1,1,5,A,8>jR06@0Gwli:QQUP3en?wvlFR06EuOwgwl?wnSwe7wvlOwwsA,0";
+    unsigned cs = 0;
+    for (char c : body) cs ^= static_cast<unsigned char>(c);
+    char tail[8];
+    std::snprintf(tail, sizeof tail, "*%02X", cs);
+    const json rec = decode_one("!" + body + tail);
+    CHECK(rec["type"] == 8);
+    CHECK(rec["fid"] == 31);
+    CHECK(rec.contains("data"));
+    CHECK_FALSE(rec.contains("wspeed"));
+  }
 }

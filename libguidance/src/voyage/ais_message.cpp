@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string_view>
 
+#include "ais_met_hydro.hpp"
+
 namespace guidance::voyage {
 
 namespace {
@@ -480,10 +482,16 @@ void emit_7_13(FieldSink& s, const AisBits& b) {
   emit_u(s, "mmsi4", b.u(136, 30));
 }
 
+// Type 8: binary broadcast. DAC 1 FID 11/31 (meteorological and hydrographic data) is decoded
+// into fields (ais_met_hydro.cpp); other applications, and met/hydro payloads too short for their
+// layout, are passed on as data.
 void emit_8(FieldSink& s, const AisBits& b) {
   emit_header(s, b);
-  emit_u(s, "dac", b.u(40, 10));
-  emit_u(s, "fid", b.u(50, 6));
+  const auto dac = b.u(40, 10);
+  const auto fid = b.u(50, 6);
+  emit_u(s, "dac", dac);
+  emit_u(s, "fid", fid);
+  if (dac == 1 && (fid == 11 || fid == 31) && emit_met_hydro(b, 56, static_cast<int>(fid), s)) return;
   emit_data(s, b, 56, b.size() - 56);
 }
 
