@@ -6,7 +6,7 @@
 #include "ais_met_hydro.hpp"
 
 #include <cstdint>
-#include <cstdio>
+#include <string_view>
 
 namespace guidance::voyage {
 
@@ -59,9 +59,11 @@ void position(FieldSink& s, std::int64_t lon, std::int64_t lat) {
 void time_of(FieldSink& s, unsigned day, unsigned hour, unsigned minute) {
   const bool ok = day >= 1 && day <= 31 && hour <= 23 && minute <= 59;
   if (ok) {
-    char ts[16];
-    std::snprintf(ts, sizeof ts, "%02uT%02u:%02uZ", day, hour, minute);
-    s.text("timestamp", ts);
+    // Formatted by hand: snprintf was most of the cost of decoding these messages.
+    const char ts[] = {static_cast<char>('0' + day / 10), static_cast<char>('0' + day % 10), 'T',
+                       static_cast<char>('0' + hour / 10), static_cast<char>('0' + hour % 10), ':',
+                       static_cast<char>('0' + minute / 10), static_cast<char>('0' + minute % 10), 'Z'};
+    s.text("timestamp", std::string_view(ts, sizeof ts));
   } else {
     s.null("timestamp");
   }
