@@ -322,6 +322,8 @@ TEST_CASE("malformed.nmea: every case gets its expected outcome, lenient and str
       CHECK(recs[0]["radio"].is_null());
       CHECK(recs[0]["mmsi"] == 371798000);
       CHECK(recs[0]["second"] == 33);
+      CHECK(recs[0]["warning"] == "too_short");  // "decode with warning"
+      CHECK(len.warning(Reject::too_short) == 1);
     } else if (id == "M07" || id == "M08") {  // fill 6 / empty fill: rejected (not taken as 0)
       only_reject(len, "bad_fill_bits");
       only_reject(str, "bad_fill_bits");

@@ -364,6 +364,11 @@ struct VoyageDecoder::Impl {
     h.tag = tag;
     h.log_time = log_time;
     h.warning = warning;
+    // A class A report cut short (163 of 168 bits, seen in the wild) decodes with its radio state
+    // null; the record says so (malformed.nmea M06: "decode with warning").
+    const std::uint64_t msg_type = bits.u(0, 6);
+    const bool short_class_a = msg_type >= 1 && msg_type <= 3 && bits.size() < 168;
+    if (short_class_a && h.warning == Reject::none) h.warning = Reject::too_short;
     sink.begin_record(h);
     const Reject r = decode_ais(bits, sink, ais);
     if (r != Reject::none) {
@@ -372,6 +377,7 @@ struct VoyageDecoder::Impl {
       return r;
     }
     sink.end_record();
+    if (short_class_a) ++summary.warnings[idx(Reject::too_short)];
     ++summary.ais_messages;
     const std::uint64_t type = bits.u(0, 6);
     if (type < summary.ais_types.size()) ++summary.ais_types[type];
