@@ -193,18 +193,12 @@ int run_decode(const DecodeFlags& f) {
 }
 
 // Receives records and drops them: decoding alone, nothing formatted.
-class NullRecords final : public RecordSink {
+class NullRecords final : public FieldCounter<RecordSink> {
 public:
-  std::uint64_t records = 0, fields = 0;  // kept so the work is not optimised away
+  std::uint64_t records = 0;  // kept, with the field count, so the work is not optimised away
   void begin_record(const RecordHeader&) override { ++records; }
   void end_record() override {}
   void cancel_record() override { --records; }
-  void integer(std::string_view, std::int64_t) override { ++fields; }
-  void real(std::string_view, double, int) override { ++fields; }
-  void text(std::string_view, std::string_view) override { ++fields; }
-  void boolean(std::string_view, bool) override { ++fields; }
-  void null(std::string_view) override { ++fields; }
-  void text_list(std::string_view, std::span<const std::string_view>) override { ++fields; }
 };
 
 struct BenchFlags {

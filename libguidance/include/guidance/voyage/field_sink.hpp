@@ -24,8 +24,10 @@ public:
   virtual void text_list(std::string_view key, std::span<const std::string_view> values) = 0;
 };
 
-// Counts fields and does nothing else: for measuring decoding alone.
-class CountingSink final : public FieldSink {
+// Counts fields and does nothing else: for measuring decoding alone. `Base` is FieldSink or an
+// interface derived from it (the decoder's RecordSink), so one counter serves both.
+template <class Base = FieldSink>
+class FieldCounter : public Base {
 public:
   std::uint64_t fields = 0;  // fields received
   void integer(std::string_view, std::int64_t) override { ++fields; }
@@ -35,5 +37,6 @@ public:
   void null(std::string_view) override { ++fields; }
   void text_list(std::string_view, std::span<const std::string_view>) override { ++fields; }
 };
+using CountingSink = FieldCounter<>;
 
 }  // namespace guidance::voyage
