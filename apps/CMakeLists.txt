@@ -40,7 +40,7 @@ target_compile_options(fit-nomoto PRIVATE -Wall -Wextra)
 install(TARGETS fit-nomoto RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # colav: collision-avoidance geometry (libcolav) on the command line.
-add_executable(colav colav_main.cpp colav_args.cpp colav_json.cpp colav_grid.cpp colav_imazu.cpp)
+add_executable(colav colav_main.cpp colav_args.cpp colav_json.cpp colav_grid.cpp colav_imazu.cpp colav_output.cpp)
 target_link_libraries(colav PRIVATE guidance_apps_common guidance::colav guidance::colav_sim yaml-cpp CLI11::CLI11)
 target_compile_options(colav PRIVATE -Wall -Wextra)
 install(TARGETS colav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

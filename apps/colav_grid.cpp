@@ -1,15 +1,9 @@
 #include "colav_grid.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -19,84 +13,23 @@
 #include "colav/domain.hpp"
 #include "colav/replay_html.hpp"
 #include "colav/safe_guard_ring.hpp"
+#include "colav_output.hpp"
 #include "exit_codes.hpp"
 #include "gnuplot.hpp"
 #include "guidance/config.hpp"
 #include "guidance/json_io.hpp"
 #include "guidance/version.hpp"
-#include "output_files.hpp"
 
 namespace guidance::apps {
 
 namespace {
 
-namespace fs = std::filesystem;
 using colav::deg_to_rad;
 using colav::rad_to_deg;
 using colav::sim::GridResult;
 using colav::sim::GridRow;
 using colav::sim::YangGrid;
 using nlohmann::json;
-
-std::string num(double v, const char* f = "%.6g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-std::string fix(double v, int digits) {
-  char f[16];
-  std::snprintf(f, sizeof f, "%%.%df", digits);
-  return num(v, f);
-}
-
-// ---- config -------------------------------------------------------------------------------
-
-std::string shown(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
-double scalar(const YAML::Node& n, const std::string& key, const std::string& src) {
-  if (!n.IsScalar()) throw ConfigError(key, shown(n), "must be a number", src);
-  if (n.Tag() == "!") throw ConfigError(key, "\"" + n.Scalar() + "\"", "must be a number, not a quoted string", src);
-  const std::string s = n.Scalar();
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-    throw ConfigError(key, s, "must be a finite number", src);
-  return v;
-}
-
-// A list [a, b, ...] or a range {from, to, step} (inclusive of `to` within step/1e6).
-std::vector<double> values(const YAML::Node& n, const std::string& key, const std::string& src) {
-  std::vector<double> out;
-  if (n.IsSequence()) {
-    for (const YAML::Node& x : n) out.push_back(scalar(x, key, src));
-    return out;
-  }
-  if (n.IsMap()) {
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      if (k != "from" && k != "to" && k != "step")
-        throw ConfigError(key + "." + k, shown(kv.second), "unknown key; a range has from, to, step", src);
-    }
-    for (const char* k : {"from", "to", "step"})
-      if (!n[k]) throw ConfigError(key + "." + k, "(missing)", "a range needs from, to and step", src);
-    const double from = scalar(n["from"], key + ".from", src), to = scalar(n["to"], key + ".to", src),
-                 step = scalar(n["step"], key + ".step", src);
-    if (!(step > 0.0)) throw ConfigError(key + ".step", num(step), "must be > 0", src);
-    if (!((to - from) / step <= 10000.0)) throw ConfigError(key, shown(n), "gives more than 10000 values", src);
-    for (int i = 0;; ++i) {
-      const double v = from + i * step;
-      if (v > to + 1e-6 * step) break;
-      out.push_back(v);
-    }
-    if (out.empty()) throw ConfigError(key, shown(n), "is an empty range (from > to)", src);
-    return out;
-  }
-  throw ConfigError(key, shown(n), "must be a list of numbers or a range {from, to, step}", src);
-}
 
 std::vector<double> scaled(std::vector<double> v, double s) {
   for (double& x : v) x *= s;
@@ -106,21 +39,9 @@ std::vector<double> scaled(std::vector<double> v, double s) {
 }  // namespace
 
 void apply_grid_yaml(YangGrid& g, const std::string& text, const std::string& src) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(src + ": not YAML: " + e.what());
-  }
-  if (!root || root.IsNull()) return;  // an empty file: the paper's grid
-  if (!root.IsMap()) throw ConfigError("(top level)", shown(root), "must be a mapping with a `grid:` block", src);
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    if (k != "grid") throw ConfigError(k, shown(kv.second), "unknown key; allowed: grid", src);
-  }
-  const YAML::Node grid = root["grid"];
-  if (!grid || grid.IsNull()) return;
-  if (!grid.IsMap()) throw ConfigError("grid", shown(grid), "must be a mapping", src);
+  const std::optional<YAML::Node> block = yaml_config_block(text, "grid", src);
+  if (!block) return;  // an empty file or block: the paper's grid
+  const YAML::Node grid = *block;
   const double d2r = colav::kPi / 180.0;
   static const std::set<std::string> kKeys = {
       "rudders_deg",   "speed_ratios",     "target_courses_deg", "rd_m",          "passing_distance_m",
@@ -130,26 +51,22 @@ void apply_grid_yaml(YangGrid& g, const std::string& text, const std::string& sr
     const std::string k = kv.first.as<std::string>();
     const std::string key = "grid." + k;
     const YAML::Node& v = kv.second;
-    if (!kKeys.count(k)) {
-      std::string allowed;
-      for (const auto& a : kKeys) allowed += (allowed.empty() ? "" : ", ") + a;
-      throw ConfigError(key, shown(v), "unknown key; allowed: " + allowed, src);
-    }
-    if (k == "rudders_deg") g.rudders_rad = scaled(values(v, key, src), d2r);
-    else if (k == "speed_ratios") g.speed_ratios = values(v, key, src);
-    else if (k == "target_courses_deg") g.encounter_angles_rad = scaled(values(v, key, src), d2r);
-    else if (k == "rd_m") g.rd_m = values(v, key, src);
-    else if (k == "passing_distance_m") g.passing_distance_m = scalar(v, key, src);
-    else if (k == "own_course_deg") g.psi0_rad = scalar(v, key, src) * d2r;
-    else if (k == "tcpa_min_s") g.tcpa_min_s = scalar(v, key, src);
-    else if (k == "tcpa_max_s") g.tcpa_max_s = scalar(v, key, src);
-    else if (k == "tcpa_tolerance_s") g.tcpa_tolerance_s = scalar(v, key, src);
-    else if (k == "table2_encounter_deg") g.table2_encounter_rad = scalar(v, key, src) * d2r;
-    else if (k == "table2_range_m") g.table2_range_m = scalar(v, key, src);
-    else if (k == "dt_s") g.run.dt_s = scalar(v, key, src);
-    else if (k == "max_duration_s") g.run.max_duration_s = scalar(v, key, src);
-    else if (k == "sample_interval_s") g.run.sample_interval_s = scalar(v, key, src);
-    else if (k == "open_margin_m") g.run.open_margin_m = scalar(v, key, src);
+    require_known_key(kKeys, k, key, v, src);
+    if (k == "rudders_deg") g.rudders_rad = scaled(yaml_values(v, key, src), d2r);
+    else if (k == "speed_ratios") g.speed_ratios = yaml_values(v, key, src);
+    else if (k == "target_courses_deg") g.encounter_angles_rad = scaled(yaml_values(v, key, src), d2r);
+    else if (k == "rd_m") g.rd_m = yaml_values(v, key, src);
+    else if (k == "passing_distance_m") g.passing_distance_m = yaml_number(v, key, src);
+    else if (k == "own_course_deg") g.psi0_rad = yaml_number(v, key, src) * d2r;
+    else if (k == "tcpa_min_s") g.tcpa_min_s = yaml_number(v, key, src);
+    else if (k == "tcpa_max_s") g.tcpa_max_s = yaml_number(v, key, src);
+    else if (k == "tcpa_tolerance_s") g.tcpa_tolerance_s = yaml_number(v, key, src);
+    else if (k == "table2_encounter_deg") g.table2_encounter_rad = yaml_number(v, key, src) * d2r;
+    else if (k == "table2_range_m") g.table2_range_m = yaml_number(v, key, src);
+    else if (k == "dt_s") g.run.dt_s = yaml_number(v, key, src);
+    else if (k == "max_duration_s") g.run.max_duration_s = yaml_number(v, key, src);
+    else if (k == "sample_interval_s") g.run.sample_interval_s = yaml_number(v, key, src);
+    else if (k == "open_margin_m") g.run.open_margin_m = yaml_number(v, key, src);
   }
   // New speed ratios without their own rd_m: the paper's Table 2 where it has the ratio.
   if (!grid["rd_m"] && grid["speed_ratios"]) {
@@ -172,10 +89,6 @@ void apply_grid_yaml(YangGrid& g, const std::string& text, const std::string& sr
 namespace {
 
 // ---- outputs ------------------------------------------------------------------------------
-
-std::string opt(const std::optional<double>& v, double scale = 1.0, int digits = 3) {
-  return v ? fix(*v * scale, digits) : std::string();
-}
 
 std::string grid_csv(const GridResult& r) {
   std::ostringstream o;
@@ -232,9 +145,9 @@ json table2_json(const GridResult& r) {
   json rows = json::array();
   for (const auto& w : t.rows) {
     json pl = json::array();
-    for (const auto& v : w.rd_at_placement_m) pl.push_back(v ? json(*v) : json(nullptr));
+    for (const auto& v : w.rd_at_placement_m) pl.push_back(opt_json(v));
     rows.push_back({{"speed_ratio", w.speed_ratio},
-                    {"paper_rd_m", w.paper_rd_m ? json(*w.paper_rd_m) : json(nullptr)},
+                    {"paper_rd_m", opt_json(w.paper_rd_m)},
                     {"grid_rd_m", w.rd_grid_m},
                     {"rd_starboard_ref_m", std::isfinite(w.rd_starboard_ref_m) ? json(w.rd_starboard_ref_m) : json(nullptr)},
                     {"rd_port_ref_m", std::isfinite(w.rd_port_ref_m) ? json(w.rd_port_ref_m) : json(nullptr)},
@@ -342,68 +255,8 @@ std::string report_md(const GridResult& r, const YangGrid& g, const Ship& ship, 
 
 // ---- plots --------------------------------------------------------------------------------
 
-// Tracks of both ships for every angle of one (rudder, ratio), north up, with the ring at CPA.
-const char* kPlotScript = R"gp(
-if (!exists("out")) out = 'grid.png'
-if (!exists("title")) title = 'colav grid'
-set terminal pngcairo size 1100,1000 noenhanced font ',10'
-set output out
-set datafile separator ','
-set grid
-set size ratio -1
-set title title
-set xlabel 'east [m]'
-set ylabel 'north [m]'
-set key outside right top
-plot own using 1:2 with lines lw 2 lc rgb '#1f4fbf' title 'own ship', \
-     target using 1:2 with lines lw 1 lc rgb '#bf1f1f' title 'target', \
-     ring using 1:2 with lines lw 1 dt 2 lc rgb '#bf7f1f' title 'Safe-Guard Ring at CPA', \
-     lab using 1:2:3 with labels offset 0,0.8 textcolor rgb '#bf1f1f' notitle
-)gp";
-
-}  // namespace
-
-std::string render_gnuplot_png(const char* script, const std::map<std::string, std::string>& data, const std::string& title) {
-  std::string tmp = (fs::temp_directory_path() / "colav-grid-XXXXXX").string();
-  if (!::mkdtemp(tmp.data())) throw OutputError("cannot create a temporary folder for gnuplot");
-  const fs::path dir = tmp;
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } cleanup{dir};
-  const auto write = [](const fs::path& p, const std::string& t) {
-    std::ofstream f(p, std::ios::binary);
-    f << t;
-    if (!f) throw OutputError("cannot write temporary file '" + p.string() + "'");
-  };
-  write(dir / "plot.gp", script);
-  std::string expr = "out='" + (dir / "out.png").string() + "'; title='" + title + "'";
-  for (const auto& [name, text] : data) {
-    write(dir / (name + ".csv"), text);
-    expr += "; " + name + "='" + (dir / (name + ".csv")).string() + "'";
-  }
-  const std::string cmd = "gnuplot -e \"" + expr + "\" '" + (dir / "plot.gp").string() + "' 2>'" + (dir / "err.txt").string() + "'";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(dir / "out.png", std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (rc != 0 || bytes.empty()) {
-    std::ifstream err(dir / "err.txt");
-    std::string all((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
-    throw OutputError("gnuplot failed on the plot '" + title + "': " + all);
-  }
-  return bytes;
-}
-
-double replay_beam_m(const Ship& ship) {
-  if (ship.model == ShipModel::mmg && std::isfinite(ship.mmg.breadth_m) && ship.mmg.breadth_m > 0.0) return ship.mmg.breadth_m;
-  return ship.length_m / 6.5;
-}
-
-namespace {
-
+// Tracks of both ships for every angle of one (rudder, ratio), north up, with the ring at CPA
+// (plots/colav-grid.gp).
 std::string plot_png(const GridResult& r, const YangGrid& g, std::size_t ir, std::size_t ik) {
   std::ostringstream own, target, ring, lab;
   const std::size_t na = g.encounter_angles_rad.size();
@@ -437,23 +290,12 @@ std::string plot_png(const GridResult& r, const YangGrid& g, std::size_t ir, std
   }
   const std::string title = "Rudder stb " + num(rad_to_deg(g.rudders_rad[ir])) + " deg, speed ratio " +
                             num(g.speed_ratios[ik]) + " (cf. Yang 2006 Figs. 7-18); labels: encounter angle [deg]";
-  return render_gnuplot_png(kPlotScript, {{"own", own.str()}, {"target", target.str()}, {"ring", ring.str()}, {"lab", lab.str()}},
-                            title);
+  return render_titled_png(embedded_plot_script("plots/colav-grid"),
+                           {{"own", own.str()}, {"target", target.str()}, {"ring", ring.str()}, {"lab", lab.str()}}, title);
 }
 
 std::string plot_name(const YangGrid& g, std::size_t ir, std::size_t ik) {
   return "tracks_rudder" + num(rad_to_deg(g.rudders_rad[ir])) + "_ratio" + num(g.speed_ratios[ik]) + ".png";
-}
-
-std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError("--config '" + path + "' is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read --config '" + path + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw InputError("cannot read --config '" + path + "'");
-  return s.str();
 }
 
 // ---- replay pages -------------------------------------------------------------------------
@@ -536,14 +378,6 @@ std::string replay_page(const GridResult& r, const YangGrid& g, const Ship& ship
 
 }  // namespace
 
-// The shared helpers (colav_grid.hpp): the grid's own parsers, under public names.
-double yaml_number(const YAML::Node& n, const std::string& key, const std::string& source) { return scalar(n, key, source); }
-std::vector<double> yaml_values(const YAML::Node& n, const std::string& key, const std::string& source) {
-  return values(n, key, source);
-}
-std::string yaml_shown(const YAML::Node& n) { return shown(n); }
-std::string read_config_text(const std::string& path) { return read_text(path); }
-
 CLI::App* add_grid_command(CLI::App& app, GridFlags& f) {
   CLI::App* g = app.add_subcommand(
       "grid",
@@ -574,19 +408,14 @@ CLI::App* add_grid_command(CLI::App& app, GridFlags& f) {
 
 int run_grid(const GridFlags& f) {
   YangGrid grid;
-  if (!f.config.empty()) apply_grid_yaml(grid, read_text(f.config), f.config);
+  if (!f.config.empty()) apply_grid_yaml(grid, read_config_text(f.config), f.config);
   Scenario sc = default_scenario(Mode::coastal);
   set_ship(sc, f.ship);
   const Ship& ship = sc.ship;
   grid.threads = effective_threads(f.threads);
   colav::sim::validate(grid, ship);
   if (!f.no_plots) require_gnuplot("the grid's PNGs (use --no-plots to skip them)");
-  // Fail early on an output directory that cannot be made: a file in the way, no permission.
-  {
-    std::error_code ec;
-    if (fs::exists(f.out_dir, ec) && !fs::is_directory(f.out_dir, ec))
-      throw OutputError("--out '" + f.out_dir + "' exists and is not a directory");
-  }
+  check_out_dir(f.out_dir);
 
   const auto t0 = std::chrono::steady_clock::now();
   const GridResult r = colav::sim::run_yang_grid(ship, grid);
@@ -617,10 +446,7 @@ int run_grid(const GridFlags& f) {
   json doc = {{"tool", "colav"},
               {"version", kVersion},
               {"command", "grid"},
-              {"ship", {{"name", ship.name}, {"model", to_string(ship.model)}, {"length_m", ship.length_m},
-                        {"speed_mps", ship.speed_mps}, {"trim_speed_mps", r.own_speed_mps},
-                        {"rudder_max_deg", rad_to_deg(ship.rudder_max_rad)},
-                        {"rudder_rate_max_degps", rad_to_deg(ship.rudder_rate_max_radps)}}},
+              {"ship", own_ship_json(ship, r.own_speed_mps)},
               {"config", f.config.empty() ? json(nullptr) : json(f.config)},
               {"grid", grid_json(grid)},
               {"cases", r.rows.size()},
@@ -635,12 +461,7 @@ int run_grid(const GridFlags& f) {
               {"files", plots},
               {"replays", replays}};
   files.emplace_back("summary.json", dump_json(doc));
-
-  make_output_directory(f.out_dir);
-  if (!replays.empty()) make_output_directory((fs::path(f.out_dir) / "replay").string());
-  OutputSet out;  // every file staged, then all renamed: whole or absent
-  for (auto& [name, text] : files) out.add((fs::path(f.out_dir) / name).string(), std::move(text));
-  out.commit();
+  commit_outputs(f.out_dir, std::move(files), !replays.empty());
   return kExitOk;
 }
 

@@ -4,16 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include <map>
 #include <string>
 #include <vector>
 
 #include "colav/sim/yang_grid.hpp"
 #include "guidance/ship.hpp"
-
-namespace YAML {
-class Node;
-}
 
 namespace guidance::apps {
 
@@ -39,24 +34,5 @@ void apply_grid_yaml(colav::sim::YangGrid& grid, const std::string& yaml_text, c
 // committed together. Returns the exit code; throws the library's errors
 // (ConfigError -> 2, InputError -> 3, OutputError -> 4 through run_guarded).
 int run_grid(const GridFlags& f);
-
-// ---- shared with `colav imazu` (same config grammar, same plots, same replay conventions) ----
-
-// A YAML scalar as a finite number; ConfigError naming `key` otherwise (quoted strings too).
-double yaml_number(const YAML::Node& n, const std::string& key, const std::string& source);
-// A list [a, b, ...] or an inclusive range {from, to, step}; ConfigError naming `key` for an
-// empty or inverted range, a step that is not > 0, more than 10000 values, unknown range keys.
-std::vector<double> yaml_values(const YAML::Node& n, const std::string& key, const std::string& source);
-// A YAML node as flow text, for messages.
-std::string yaml_shown(const YAML::Node& n);
-// The text of a --config file; InputError when it is missing, a directory or unreadable.
-std::string read_config_text(const std::string& path);
-// Renders `script` (gnuplot, reads the variables `out` and `title`) with each data entry written to
-// a temporary CSV whose path is the gnuplot variable of that name; returns the PNG's bytes.
-// OutputError when gnuplot fails (the message names `title`).
-std::string render_gnuplot_png(const char* script, const std::map<std::string, std::string>& data, const std::string& title);
-// The hull beam drawn in replays: the MMG ship's breadth, else L / 6.5 (a typical L/B when the
-// model has none).
-double replay_beam_m(const guidance::Ship& ship);
 
 }  // namespace guidance::apps

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -17,19 +16,17 @@
 #include "colav/encounter.hpp"
 #include "colav/replay_html.hpp"
 #include "colav/safe_guard_ring.hpp"
-#include "colav_grid.hpp"
+#include "colav_output.hpp"
 #include "exit_codes.hpp"
 #include "gnuplot.hpp"
 #include "guidance/config.hpp"
 #include "guidance/json_io.hpp"
 #include "guidance/version.hpp"
-#include "output_files.hpp"
 
 namespace guidance::apps {
 
 namespace {
 
-namespace fs = std::filesystem;
 using colav::kMetresPerNauticalMile;
 using colav::rad_to_deg;
 using colav::sim::ImazuBatchResult;
@@ -38,19 +35,6 @@ using colav::sim::ImazuRunResult;
 using colav::sim::ImazuTargetResult;
 using nlohmann::json;
 
-std::string num(double v, const char* f = "%.6g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-std::string fix(double v, int digits) {
-  char f[16];
-  std::snprintf(f, sizeof f, "%%.%df", digits);
-  return num(v, f);
-}
-std::string opt(const std::optional<double>& v, double scale = 1.0, int digits = 3) {
-  return v ? fix(*v * scale, digits) : std::string();
-}
 std::string case_tag(int n) {
   char b[16];
   std::snprintf(b, sizeof b, "case%02d", n);
@@ -156,20 +140,19 @@ json run_json(const ImazuRunResult& r) {
                   {"domain_time_s", t.domain_time_s},
                   {"ring_entered", t.ring_entered},
                   {"caused_avoidance", t.caused_avoidance}});
-  const auto o = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   return {{"case", r.case_number},
           {"passed", r.passed},
           {"failures", r.failures},
           {"targets", tg},
           {"turn_side", to_string(r.turn_side)},
           {"colreg_side_ok", r.colreg_side_ok},
-          {"t_first_action_s", o(r.t_first_action_s)},
+          {"t_first_action_s", opt_json(r.t_first_action_s)},
           {"first_target", r.first_target ? json(*r.first_target + 1) : json(nullptr)},
           {"first_alpha_deg", rad_to_deg(r.first_alpha_rad)},
           {"max_course_change_deg", rad_to_deg(r.max_course_change_rad)},
           {"plans", r.plans},
           {"infeasible_plans", r.infeasible_plans},
-          {"t_resumed_s", o(r.t_resumed_s)},
+          {"t_resumed_s", opt_json(r.t_resumed_s)},
           {"max_starboard_deviation_m", r.max_starboard_deviation_m},
           {"max_port_deviation_m", r.max_port_deviation_m},
           {"final_cross_track_m", r.final_cross_track_m},
@@ -288,10 +271,10 @@ std::string plot_png(const ImazuRunResult& r, const ImazuOptions& o) {
   }
   const std::string title = "Imazu case " + std::to_string(r.case_number) + ": " + (r.passed ? "pass" : "FAIL") +
                             ", least distance " + fix(least_distance(r), 0) + " m, turn " + to_string(r.turn_side);
-  return render_gnuplot_png(kPlotScript,
-                            {{"route", route.str()}, {"own", own.str()}, {"avoid", avoid.str()}, {"targets", targets.str()},
-                             {"cpa", cpa.str()}, {"lab", lab.str()}},
-                            title);
+  return render_titled_png(kPlotScript,
+                           {{"route", route.str()}, {"own", own.str()}, {"avoid", avoid.str()}, {"targets", targets.str()},
+                            {"cpa", cpa.str()}, {"lab", lab.str()}},
+                           title);
 }
 
 std::string replay_page(const ImazuRunResult& r, const ImazuOptions& o, const Ship& ship) {
@@ -383,21 +366,9 @@ std::string replay_page(const ImazuRunResult& r, const ImazuOptions& o, const Sh
 }  // namespace
 
 void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::string& src) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(src + ": not YAML: " + e.what());
-  }
-  if (!root || root.IsNull()) return;  // an empty file: the defaults
-  if (!root.IsMap()) throw ConfigError("(top level)", yaml_shown(root), "must be a mapping with an `imazu:` block", src);
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    if (k != "imazu") throw ConfigError(k, yaml_shown(kv.second), "unknown key; allowed: imazu", src);
-  }
-  const YAML::Node block = root["imazu"];
-  if (!block || block.IsNull()) return;
-  if (!block.IsMap()) throw ConfigError("imazu", yaml_shown(block), "must be a mapping", src);
+  const std::optional<YAML::Node> found = yaml_config_block(text, "imazu", src);
+  if (!found) return;  // an empty file or block: the defaults
+  const YAML::Node block = *found;
   const double d2r = colav::kPi / 180.0;
   static const std::set<std::string> kKeys = {
       "cases",          "start_range_m",      "route_beyond_m",  "passing_distance_m", "tcpa_trigger_s",
@@ -408,11 +379,7 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
     const std::string k = kv.first.as<std::string>();
     const std::string key = "imazu." + k;
     const YAML::Node& v = kv.second;
-    if (!kKeys.count(k)) {
-      std::string allowed;
-      for (const auto& a : kKeys) allowed += (allowed.empty() ? "" : ", ") + a;
-      throw ConfigError(key, yaml_shown(v), "unknown key; allowed: " + allowed, src);
-    }
+    require_known_key(kKeys, k, key, v, src);
     if (k == "cases") {
       std::vector<int> cases;
       for (double x : yaml_values(v, key, src)) {
@@ -503,11 +470,7 @@ int run_imazu(const ImazuFlags& f) {
   o.threads = effective_threads(f.threads);
   colav::sim::validate(o, ship);
   if (!f.no_plots) require_gnuplot("the Imazu PNGs (use --no-plots to skip them)");
-  {
-    std::error_code ec;
-    if (fs::exists(f.out_dir, ec) && !fs::is_directory(f.out_dir, ec))
-      throw OutputError("--out '" + f.out_dir + "' exists and is not a directory");
-  }
+  check_out_dir(f.out_dir);
 
   const auto t0 = std::chrono::steady_clock::now();
   const ImazuBatchResult b = colav::sim::run_imazu(ship, o);
@@ -539,10 +502,7 @@ int run_imazu(const ImazuFlags& f) {
               {"version", kVersion},
               {"command", "imazu"},
               {"config", f.config.empty() ? json(nullptr) : json(f.config)},
-              {"ship", {{"name", ship.name}, {"model", to_string(ship.model)}, {"length_m", ship.length_m},
-                        {"speed_mps", ship.speed_mps}, {"trim_speed_mps", b.own_speed_mps},
-                        {"rudder_max_deg", rad_to_deg(ship.rudder_max_rad)},
-                        {"rudder_rate_max_degps", rad_to_deg(ship.rudder_rate_max_radps)}}},
+              {"ship", own_ship_json(ship, b.own_speed_mps)},
               {"imazu", options_json(o)},
               {"case_table", "Sawada et al. 2021 as coded in TUD_RL MMG_Imazu; case 22 and the overtaken speed from an "
                              "IR-SIM transcription; least certain: cases 8, 12, 16, 22 (report.md)"},
@@ -555,12 +515,7 @@ int run_imazu(const ImazuFlags& f) {
               {"files", plots},
               {"replays", replays}};
   files.emplace_back("summary.json", dump_json(doc));
-
-  make_output_directory(f.out_dir);
-  if (!replays.empty()) make_output_directory((fs::path(f.out_dir) / "replay").string());
-  OutputSet out;  // every file staged, then all renamed: whole or absent
-  for (auto& [name, text] : files) out.add((fs::path(f.out_dir) / name).string(), std::move(text));
-  out.commit();
+  commit_outputs(f.out_dir, std::move(files), !replays.empty());
   return kExitOk;
 }
 

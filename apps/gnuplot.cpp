@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "guidance/config.hpp"
@@ -41,6 +42,49 @@ struct TempDir {
     fs::remove_all(path, ec);
   }
 };
+
+// A gnuplot single-quoted string: a quote inside is written twice.
+std::string gnuplot_string(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// What one gnuplot run left: its exit status, the PNG (empty when it wrote none) and what it
+// said on stderr, kept whole so each caller words the failure its own way.
+struct GnuplotRun {
+  int status = 0;
+  std::string png;
+  std::string messages;
+};
+
+// Runs `script_text` in a private folder with `out` set to the PNG's path, each data entry
+// written to a CSV whose path is the gnuplot variable of that name, then the extra `vars`
+// (gnuplot expressions), in that order.
+GnuplotRun run_gnuplot(const std::string& script_text, const std::map<std::string, std::string>& data,
+                       const std::map<std::string, std::string>& vars) {
+  TempDir dir;
+  const fs::path gp = dir.path / "plot.gp", png = dir.path / "out.png";
+  write(gp, script_text);
+  std::string expr = "out='" + png.string() + "'";
+  for (const auto& [name, csv_text] : data) {
+    const fs::path csv = dir.path / (name + ".csv");
+    write(csv, csv_text);
+    expr += "; " + name + "='" + csv.string() + "'";
+  }
+  for (const auto& [k, v] : vars) expr += "; " + k + "=" + v;
+  const std::string cmd = "gnuplot -e " + quote_shell(expr) + " " + quote_shell(gp.string()) + " 2>" +
+                          quote_shell((dir.path / "err.txt").string());
+  GnuplotRun run;
+  run.status = std::system(cmd.c_str());
+  std::ifstream in(png, std::ios::binary);
+  run.png.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (run.status != 0 || run.png.empty()) {
+    std::ifstream err(dir.path / "err.txt");
+    run.messages.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  }
+  return run;
+}
 }  // namespace
 
 bool gnuplot_available() {
@@ -60,32 +104,29 @@ void require_gnuplot(const std::string& what) {
     throw OutputError("cannot write " + what + ": gnuplot is not on PATH (scripts/install-deps.sh installs it)");
 }
 
-std::string render_png(const std::string& script, const std::map<std::string, std::string>& data,
-                       const std::map<std::string, std::string>& vars) {
+std::string embedded_plot_script(const std::string& script) {
   const auto text = embedded_config_text(script);
   if (!text) throw OutputError("no embedded plot script '" + script + "'");
-  TempDir dir;
-  const fs::path gp = dir.path / "plot.gp", png = dir.path / "out.png";
-  write(gp, *text);
-  std::string expr = "out='" + png.string() + "'";
-  for (const auto& [name, csv_text] : data) {
-    const fs::path csv = dir.path / (name + ".csv");
-    write(csv, csv_text);
-    expr += "; " + name + "='" + csv.string() + "'";
-  }
-  for (const auto& [k, v] : vars) expr += "; " + k + "=" + v;
-  const std::string cmd = "gnuplot -e " + quote_shell(expr) + " " + quote_shell(gp.string()) + " 2>" +
-                          quote_shell((dir.path / "err.txt").string());
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(png, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (rc != 0 || bytes.empty()) {
-    std::ifstream err(dir.path / "err.txt");
+  return *text;
+}
+
+std::string render_png(const std::string& script, const std::map<std::string, std::string>& data,
+                       const std::map<std::string, std::string>& vars) {
+  const GnuplotRun run = run_gnuplot(embedded_plot_script(script), data, vars);
+  if (run.status != 0 || run.png.empty()) {
+    std::istringstream err(run.messages);
     std::string line, all;
     while (std::getline(err, line)) all += line + " ";
     throw OutputError("gnuplot failed on script '" + script + "' (is gnuplot installed? scripts/install-deps.sh installs it): " + all);
   }
-  return bytes;
+  return run.png;
+}
+
+std::string render_titled_png(const std::string& script_text, const std::map<std::string, std::string>& data,
+                              const std::string& title) {
+  const GnuplotRun run = run_gnuplot(script_text, data, {{"title", gnuplot_string(title)}});
+  if (run.status != 0 || run.png.empty()) throw OutputError("gnuplot failed on the plot '" + title + "': " + run.messages);
+  return run.png;
 }
 
 void render_plot(const std::string& script, const std::string& csv_text, const std::string& png_path,

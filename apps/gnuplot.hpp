@@ -19,6 +19,17 @@ void require_gnuplot(const std::string& what);
 std::string render_png(const std::string& script, const std::map<std::string, std::string>& data,
                        const std::map<std::string, std::string>& vars = {});
 
+// The text of an embedded plot script (e.g. "plots/colav-grid"); OutputError when there is none.
+std::string embedded_plot_script(const std::string& script);
+
+// A figure named by its title, for programs that draw many from one script (colav grid, colav
+// imazu): `script_text` is the script itself (embedded_plot_script, or a program's own), `title`
+// is passed as the gnuplot string variable `title`, `data` as for render_png. Returns
+// the PNG's bytes; a failed run throws OutputError naming the plot by its title, which tells the
+// user which of the figures it was, with gnuplot's messages as it wrote them.
+std::string render_titled_png(const std::string& script_text, const std::map<std::string, std::string>& data,
+                              const std::string& title);
+
 // One CSV (variable `csv`), rendered and written whole to png_path.
 void render_plot(const std::string& script, const std::string& csv_text, const std::string& png_path,
                  const std::map<std::string, std::string>& vars = {});

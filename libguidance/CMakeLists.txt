@@ -16,7 +16,8 @@ set(GUIDANCE_EMBEDDED_FILES
   plots/maneuver=${PROJECT_SOURCE_DIR}/plots/maneuver.gp
   plots/fit-nomoto=${PROJECT_SOURCE_DIR}/plots/fit-nomoto.gp
   plots/robust=${PROJECT_SOURCE_DIR}/plots/robust.gp
-  plots/pareto=${PROJECT_SOURCE_DIR}/plots/pareto.gp)
+  plots/pareto=${PROJECT_SOURCE_DIR}/plots/pareto.gp
+  plots/colav-grid=${PROJECT_SOURCE_DIR}/plots/colav-grid.gp)
 set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_configs.cpp)
 set(embedded_deps)
 foreach(pair IN LISTS GUIDANCE_EMBEDDED_FILES)

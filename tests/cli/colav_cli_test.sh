@@ -12,8 +12,6 @@ cd "$work"
 tool=colav
 # shellcheck source=cli_lib.sh
 source "$here/cli_lib.sh"
-# pyc FILE EXPR: asserts the Python expression EXPR with d = the JSON in FILE.
-pyc() { python3 -c "import json, math, sys; d = json.load(open(sys.argv[1])); assert $2, d" "$1"; }
 
 headon=(--own 0,0,0,5 --target 2000,0,180,5)
 
@@ -74,7 +72,7 @@ check "D > range: alpha null with a non-empty reason" pyc far.json \
   "all(d[s]['alpha_deg'] is None and isinstance(d[s]['reason'], str) and d[s]['reason'] for s in ('port', 'starboard'))"
 check "D > range: every value null, none NaN" pyc far.json \
   "all(d['starboard'][k] is None for k in ['new_course_deg', 'dcpa_after_m', 'tcpa_after_s', 'passing', 'beta_deg', 'rd_m'])"
-check "no NaN anywhere in the output" sh -c '! grep -q -i "nan" far.json cc.json ho.json'
+check_no_nan "no NaN anywhere in the output" far.json cc.json ho.json
 
 # Malformed --own: usage exit 105 and a message naming --own and the value.
 for bad in '0,0,5' 'nan,0,0,5' '0,0,0,-5' '0,0,0,5,1' '0,,0,5' '0,0,abc,5' '0,0,0,inf' '0,0,360,5' '1e999,0,0,5'; do

@@ -12,7 +12,6 @@ cd "$work"
 tool="colav grid"
 # shellcheck source=cli_lib.sh
 source "$here/cli_lib.sh"
-pyc() { python3 -c "import json, math, sys; d = json.load(open(sys.argv[1])); assert $2, d" "$1"; }
 
 run 0 grid --help
 check "help names --out, --config, --no-plots, --no-replay, --ship" sh -c 'grep -q -- "--out" out.txt && grep -q -- "--config" out.txt && grep -q -- "--no-plots" out.txt && grep -q -- "--no-replay" out.txt && grep -q -- "--ship" out.txt'
@@ -24,27 +23,21 @@ grid:
   target_courses_deg: {from: 120, to: 130, step: 10}
 YAML
 run 0 grid --config small.yaml --no-plots --out res
-for f in grid.csv table2.csv summary.json report.md; do
-  check "small grid wrote $f" test -s "res/$f"
-done
-check "no PNG with --no-plots" sh -c '! ls res/*.png >/dev/null 2>&1'
+check_files_written "small grid" res grid.csv table2.csv summary.json report.md
+check_no_png res
 check "grid.csv header is unit-suffixed" sh -c \
   'head -1 res/grid.csv | grep -q "^rudder_deg,speed_ratio,encounter_angle_deg,target_course_deg,target_speed_mps,passing_distance_m,rd_m,alpha_deg,"'
 check "grid.csv has one row per case (4)" sh -c 'test "$(($(wc -l < res/grid.csv) - 1))" -eq 4'
 check "summary has tool, version, command, config, table2, weakness verdict" pyc res/summary.json \
   "d['tool'] == 'colav' and d['version'] and d['command'] == 'grid' and d['config'] == 'small.yaml' and 'table2' in d and d['weakness_check']['verdict'] in ('confirmed', 'partly confirmed', 'refuted', 'not evaluated')"
 check "summary: 4 cases, table2 rows per ratio" pyc res/summary.json "d['cases'] == 4 and len(d['table2']['rows']) == 2"
-check "summary: no NaN" sh -c '! grep -q -i nan res/summary.json'
+check_no_nan "summary: no NaN" res/summary.json
 check "report has the Table 2 section" grep -q "Table 2" res/report.md
 
 # Replay pages: one per case, self-contained (inline SVG, no https:// resource), listed in the summary.
 for r in 1 2.5; do
   for a in 120 130; do
-    page="res/replay/rudder35_ratio${r}_angle${a}.html"
-    check "replay page $page exists" test -s "$page"
-    check "replay page $page has an inline SVG" grep -q "<svg" "$page"
-    check "replay page $page loads nothing over https" sh -c "! grep -q 'https://' '$page'"
-    check "replay page $page has no <script src=" sh -c "! grep -q '<script[^>]*src=' '$page'"
+    check_self_contained_page "res/replay/rudder35_ratio${r}_angle${a}.html"
   done
 done
 check "exactly one replay page per case (4)" sh -c 'test "$(ls res/replay/*.html | wc -l)" -eq 4'
@@ -56,27 +49,17 @@ check "--no-replay: summary lists no replays" pyc res-noreplay/summary.json "d['
 
 # Bad configs: exit 2, message names the key, nothing written.
 printf 'grid:\n  rudders_deg: []\n' > empty.yaml
-run 2 grid --config empty.yaml --no-plots --out bad1
-check "empty range names grid.rudders_deg" grep -q "grid.rudders_deg" err.txt
-check "empty range: nothing written" test ! -e bad1
+check_bad_config "empty range" grid.rudders_deg bad1 grid --config empty.yaml --no-plots
 printf 'grid:\n  target_courses_deg: {from: 180, to: 90, step: 10}\n' > inverted.yaml
-run 2 grid --config inverted.yaml --no-plots --out bad2
-check "inverted range names grid.target_courses_deg" grep -q "grid.target_courses_deg" err.txt
-check "inverted range: nothing written" test ! -e bad2
+check_bad_config "inverted range" grid.target_courses_deg bad2 grid --config inverted.yaml --no-plots
 printf 'grid:\n  rudders_deg: [40]\n' > toolarge.yaml
-run 2 grid --config toolarge.yaml --no-plots --out bad3
-check "unreachable rudder is named" sh -c 'grep -q "grid.rudders_deg" err.txt && grep -q "cannot reach" err.txt'
-check "unreachable rudder: nothing written" test ! -e bad3
+check_bad_config "unreachable rudder" grid.rudders_deg bad3 grid --config toolarge.yaml --no-plots
+check "unreachable rudder: the ship cannot reach it" grep -q "cannot reach" err.txt
 printf 'grid:\n  rudder_deg: [10]\n' > typo.yaml
-run 2 grid --config typo.yaml --no-plots --out bad4
-check "unknown key is named" grep -q "grid.rudder_deg" err.txt
-check "unknown key: nothing written" test ! -e bad4
+check_bad_config "unknown key" grid.rudder_deg bad4 grid --config typo.yaml --no-plots
 
 # Missing --out: a usage error (CLI11, >= 100), nothing written.
-"$bin" grid --no-plots >out.txt 2>err.txt
-code=$?
-check "missing --out is a usage error" test "$code" -ge 100
-check "missing --out names it" grep -q -- "--out" err.txt
+check_missing_out grid --no-plots
 
 echo "$tool: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -13,7 +13,6 @@ cd "$work"
 tool="colav imazu"
 # shellcheck source=cli_lib.sh
 source "$here/cli_lib.sh"
-pyc() { python3 -c "import json, math, sys; d = json.load(open(sys.argv[1])); assert $2, d" "$1"; }
 # csvc FILE EXPR: asserts EXPR with rows = the CSV's rows as dicts.
 csvc() { python3 -c "import csv, sys; rows = list(csv.DictReader(open(sys.argv[1]))); assert $2, rows" "$1"; }
 
@@ -23,10 +22,8 @@ check "help names --out, --case, --config, --no-plots, --no-replay, --ship" sh -
 
 # One case, no plots: every file, the replay page.
 run 0 imazu --case 1 --no-plots --out one
-for f in cases.csv targets.csv summary.json report.md replay/case01.html; do
-  check "case 1 wrote $f" test -s "one/$f"
-done
-check "no PNG with --no-plots" sh -c '! ls one/*.png >/dev/null 2>&1'
+check_files_written "case 1" one cases.csv targets.csv summary.json report.md replay/case01.html
+check_no_png one
 check "cases.csv header is unit-suffixed" sh -c \
   'head -1 one/cases.csv | grep -q "^case,targets,encounters,passed,failures,min_distance_m,domain_violations,turn_side,colreg_side_ok,t_first_action_s,"'
 check "targets.csv header is unit-suffixed" sh -c \
@@ -39,9 +36,8 @@ check "summary has tool, version, command, config, imazu options" pyc one/summar
   "d['tool'] == 'colav' and d['version'] and d['command'] == 'imazu' and d['config'] is None and d['imazu']['cases'] == [1]"
 check "summary: one run, the multi-target rule named" pyc one/summary.json \
   "d['cases'] == 1 and len(d['runs']) == 1 and d['multi_target'] == 'all constraints at once' and d['replays'] == ['replay/case01.html']"
-check "summary: no NaN" sh -c '! grep -q -i nan one/summary.json'
-check "replay page has an inline SVG" grep -q "<svg" one/replay/case01.html
-check "replay page loads nothing over https" sh -c "! grep -q 'https://' one/replay/case01.html"
+check_no_nan "summary: no NaN" one/summary.json
+check_self_contained_page one/replay/case01.html
 check "report states the table's source and the least certain cases" sh -c \
   'grep -q "Sawada" one/report.md && grep -q "Least certain: cases 8, 12, 16, 22" one/report.md'
 check "report has the pass/fail table" grep -q "## Pass/fail" one/report.md
@@ -76,25 +72,17 @@ done
 
 # Bad configs: exit 2, message names the key, nothing written.
 printf 'imazu:\n  cases: []\n' > empty.yaml
-run 2 imazu --config empty.yaml --no-plots --out bad1
-check "empty case list names imazu.cases" grep -q "imazu.cases" err.txt
-check "empty case list: nothing written" test ! -e bad1
+check_bad_config "empty case list" imazu.cases bad1 imazu --config empty.yaml --no-plots
 printf 'imazu:\n  cases: {from: 5, to: 1, step: 1}\n' > inverted.yaml
-run 2 imazu --config inverted.yaml --no-plots --out bad2
-check "empty range names imazu.cases" sh -c 'grep -q "imazu.cases" err.txt && grep -q "empty range" err.txt'
-check "empty range: nothing written" test ! -e bad2
+check_bad_config "empty range" imazu.cases bad2 imazu --config inverted.yaml --no-plots
+check "empty range: says so" grep -q "empty range" err.txt
 printf 'imazu:\n  rudder_deg: 40\n' > toolarge.yaml
-run 2 imazu --config toolarge.yaml --no-plots --out bad3
-check "unreachable rudder is named" sh -c 'grep -q "imazu.rudder_deg" err.txt && grep -q "cannot reach" err.txt'
-check "unreachable rudder: nothing written" test ! -e bad3
+check_bad_config "unreachable rudder" imazu.rudder_deg bad3 imazu --config toolarge.yaml --no-plots
+check "unreachable rudder: the ship cannot reach it" grep -q "cannot reach" err.txt
 printf 'imazu:\n  cases: [1, 30]\n' > beyond.yaml
-run 2 imazu --config beyond.yaml --no-plots --out bad4
-check "case 30 is named" grep -q "imazu.cases" err.txt
-check "case 30: nothing written" test ! -e bad4
+check_bad_config "case 30" imazu.cases bad4 imazu --config beyond.yaml --no-plots
 printf 'imazu:\n  passing_distance: 900\n' > typo.yaml
-run 2 imazu --config typo.yaml --no-plots --out bad5
-check "unknown key is named" grep -q "imazu.passing_distance" err.txt
-check "unknown key: nothing written" test ! -e bad5
+check_bad_config "unknown key" imazu.passing_distance bad5 imazu --config typo.yaml --no-plots
 # The config's case list, when --case is not given.
 printf 'imazu:\n  cases: {from: 3, to: 4, step: 1}\n' > two.yaml
 run 0 imazu --config two.yaml --no-plots --no-replay --out two
@@ -102,10 +90,7 @@ check "config cases 3..4 run" csvc two/cases.csv "[r['case'] for r in rows] == [
 check "summary names the config" pyc two/summary.json "d['config'] == 'two.yaml'"
 
 # Missing --out: a usage error (CLI11, >= 100), nothing written.
-"$bin" imazu --no-plots >out.txt 2>err.txt
-code=$?
-check "missing --out is a usage error" test "$code" -ge 100
-check "missing --out names it" grep -q -- "--out" err.txt
+check_missing_out imazu --no-plots
 
 echo "$tool: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

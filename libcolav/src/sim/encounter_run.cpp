@@ -11,6 +11,7 @@
 #include "guidance/current.hpp"
 #include "guidance/nomoto_plant.hpp"
 #include "guidance/ship_plant.hpp"
+#include "sim_steps.hpp"
 
 namespace colav::sim {
 
@@ -177,16 +178,14 @@ EncounterRunResult run_on(const Plant& plant, const guidance::Ship& ship, const 
       break;
     }
 
-    auto next = guidance::rk4_step(plant, s, delta, current, dt);
-    bool finite = true;
-    for (double v : next) finite = finite && std::isfinite(v);
-    if (!finite) {
+    const auto next = detail::finite_rk4_step(plant, s, delta, current, dt);
+    if (!next) {
       out.diverged = true;
       if (o.record_trace && k % every != 0) out.trace.push_back(cur);
       out.duration_s = t;
       break;
     }
-    s = next;
+    s = *next;
     delta_prev = delta;
     prev = cur;
   }

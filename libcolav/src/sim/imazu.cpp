@@ -1,7 +1,5 @@
 #include "colav/sim/imazu.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +16,7 @@
 #include "guidance/nomoto_plant.hpp"
 #include "guidance/route.hpp"
 #include "guidance/ship_plant.hpp"
+#include "sim_steps.hpp"
 
 namespace colav::sim {
 
@@ -371,15 +370,13 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
       break;
     }
 
-    auto next = guidance::rk4_step(plant, s, delta, current, dt);
-    bool finite = true;
-    for (double v : next) finite = finite && std::isfinite(v);
-    if (!finite) {
+    const auto next = detail::finite_rk4_step(plant, s, delta, current, dt);
+    if (!next) {
       out.diverged = true;
       out.duration_s = t;
       break;
     }
-    s = next;
+    s = *next;
     delta_prev = delta;
     p_prev = p;
     tgt_prev = pos;
@@ -489,29 +486,14 @@ ImazuRunResult run_imazu_case(const guidance::Ship& ship, const ImazuCase& c, co
 
 ImazuBatchResult run_imazu(const guidance::Ship& ship, const ImazuOptions& options) {
   validate(options, ship);
-  const long long n = static_cast<long long>(options.cases.size());
-  std::vector<ImazuRunResult> runs(static_cast<std::size_t>(n));
-  std::vector<std::string> errors(static_cast<std::size_t>(n));
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  int used = 1;
-  // Each case writes only its own slot and reads nothing shared but constants: identical at any
-  // thread count.
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long long i = 0; i < n; ++i) {
-    if (i == 0) used = omp_get_num_threads();
-    const int number = options.cases[static_cast<std::size_t>(i)];
-    try {
-      runs[static_cast<std::size_t>(i)] = run_imazu_case(ship, imazu_case(number), options);
-    } catch (const std::exception& e) {
-      errors[static_cast<std::size_t>(i)] = "Imazu case " + std::to_string(number) + ": " + e.what();
-    }
-  }
-  for (const std::string& e : errors)
-    if (!e.empty()) throw std::runtime_error(e);
+  detail::CaseResults<ImazuRunResult> batch = detail::run_cases<ImazuRunResult>(
+      options.cases.size(), options.threads,
+      [&](std::size_t i) { return run_imazu_case(ship, imazu_case(options.cases[i]), options); },
+      [&](std::size_t i) { return "Imazu case " + std::to_string(options.cases[i]); });
   ImazuBatchResult out;
-  out.threads_used = used;
-  out.own_speed_mps = runs.empty() ? 0.0 : runs.front().own_speed_mps;
-  out.runs = std::move(runs);
+  out.threads_used = batch.threads_used;
+  out.own_speed_mps = batch.results.empty() ? 0.0 : batch.results.front().own_speed_mps;
+  out.runs = std::move(batch.results);
   return out;
 }
 

@@ -1,7 +1,5 @@
 #include "colav/sim/yang_grid.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +11,7 @@
 #include "colav/yang_equations.hpp"
 #include "guidance/config.hpp"
 #include "guidance/ship_plant.hpp"
+#include "sim_steps.hpp"
 
 namespace colav::sim {
 
@@ -359,36 +358,29 @@ WeaknessCheck weakness_check(const YangGrid& grid, const std::vector<GridRow>& r
 GridResult run_yang_grid(const guidance::Ship& ship, const YangGrid& grid) {
   validate(grid, ship);
   const std::size_t nr = grid.rudders_rad.size(), nk = grid.speed_ratios.size(), na = grid.encounter_angles_rad.size();
-  const long long n = static_cast<long long>(nr * nk * na);
-  std::vector<CaseOut> cases(static_cast<std::size_t>(n));
-  std::vector<std::string> errors(static_cast<std::size_t>(n));
-  const int threads = grid.threads > 0 ? grid.threads : omp_get_max_threads();
-  int used = 1;
-  // Each case writes only its own slot and depends on nothing shared: identical at any thread count.
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long long i = 0; i < n; ++i) {
-    if (i == 0) used = omp_get_num_threads();
-    const std::size_t ia = static_cast<std::size_t>(i) % na;
-    const std::size_t ik = (static_cast<std::size_t>(i) / na) % nk;
-    const std::size_t ir = static_cast<std::size_t>(i) / (na * nk);
+  // Case i in rudder-major, then ratio, then angle order (the rows' order in grid.csv).
+  const auto spec = [&](std::size_t i) {
+    const std::size_t ia = i % na;
+    const std::size_t ik = (i / na) % nk;
+    const std::size_t ir = i / (na * nk);
     CaseSpec c;
     c.rudder_rad = grid.rudders_rad[ir];
     c.speed_ratio = grid.speed_ratios[ik];
     c.encounter_rad = grid.encounter_angles_rad[ia];
     c.rd_m = grid.rd_m[ik];
     c.passing_distance_m = passing_distance(grid, ship, ik);
-    try {
-      cases[static_cast<std::size_t>(i)] = run_case(ship, grid, c);
-    } catch (const std::exception& e) {
-      errors[static_cast<std::size_t>(i)] = "case rudder " + num(rad_to_deg(c.rudder_rad)) + " deg, ratio " +
-                                            num(c.speed_ratio) + ", angle " + num(rad_to_deg(c.encounter_rad)) +
-                                            " deg: " + e.what();
-    }
-  }
-  for (const std::string& e : errors)
-    if (!e.empty()) throw std::runtime_error(e);
+    return c;
+  };
+  detail::CaseResults<CaseOut> batch = detail::run_cases<CaseOut>(
+      nr * nk * na, grid.threads, [&](std::size_t i) { return run_case(ship, grid, spec(i)); },
+      [&](std::size_t i) {
+        const CaseSpec c = spec(i);
+        return "case rudder " + num(rad_to_deg(c.rudder_rad)) + " deg, ratio " + num(c.speed_ratio) + ", angle " +
+               num(rad_to_deg(c.encounter_rad)) + " deg";
+      });
+  std::vector<CaseOut>& cases = batch.results;
   GridResult out;
-  out.threads_used = used;
+  out.threads_used = batch.threads_used;
   const ShipState own = own_trim_state(ship, grid.psi0_rad);
   out.own_speed_mps = own.speed_mps;
   out.own_course_rad = own.course_rad;
