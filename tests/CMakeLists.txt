@@ -15,7 +15,8 @@ set(GUIDANCE_UNIT_TESTS
   test_mmg_estimate.cpp
   test_robust.cpp
   test_penalty_window.cpp
-  test_los_laws.cpp)
+  test_los_laws.cpp
+  test_route_speeds.cpp)
 if(GUIDANCE_WITH_CERES)
   list(APPEND GUIDANCE_UNIT_TESTS test_degeneracy_and_jet.cpp test_ships.cpp test_fit_nomoto.cpp)  # need ceres/jet.h
 endif()

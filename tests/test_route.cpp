@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "guidance/config.hpp"
 #include "guidance/simulate.hpp"
@@ -57,4 +59,50 @@ TEST_CASE("a ship on a two-leg route turns onto the second leg and settles on it
   for (std::size_t i = 1; i < trace.size(); ++i)
     if (trace[i].leg == 1 && trace[i - 1].leg == 0) CHECK(trace[i - 1].x_m == Approx(2800.0).margin(10.0));
   CHECK(r.metrics.final_cross_track_m == Approx(end.cross_track_m));
+}
+
+TEST_CASE("the circle of acceptance switches inside the radius of the leg's end, and only there", "[route]") {
+  Route r;
+  r.waypoints = {{0, 0}, {1000, 0}, {1000, 1000}};
+  r.switching = WaypointSwitching::circle;
+  r.acceptance_radius_m = 100.0;
+  const auto legs = make_legs(r);
+  const LegSwitch rule = leg_switch(r, 160.0);
+  CHECK(rule.distance_m == 100.0);
+  CHECK(active_leg(legs, 0, 901.0, 0.0, rule) == 1);    // 99 m from the way-point
+  CHECK(active_leg(legs, 0, 899.0, 0.0, rule) == 0);    // 101 m
+  CHECK(active_leg(legs, 0, 1000.0, 150.0, rule) == 0);  // past the way-point along track but outside the circle
+  CHECK(active_leg(legs, 0, 1060.0, 60.0, rule) == 1);   // 84.9 m, beyond the way-point
+  // Along-track rule on the same points, for contrast: it switches at 1000 m whatever the offset.
+  CHECK(active_leg(legs, 0, 1000.0, 150.0, leg_switch(Route{r.waypoints}, 160.0)) == 1);
+  // No radius given: two ship lengths.
+  r.acceptance_radius_m = std::numeric_limits<double>::quiet_NaN();
+  CHECK(leg_switch(r, 160.0).distance_m == 320.0);
+}
+
+TEST_CASE("route keys: switching, acceptance radius and leg speeds are read and checked", "[route][config]") {
+  const Scenario base = default_scenario(Mode::coastal);
+  const Scenario ok = apply_yaml_text(base,
+                                      "route: {waypoints_m: [[0, 0], [3000, 0], [3000, 3000]], switching: circle,\n"
+                                      "        acceptance_radius_m: 250, leg_speeds_mps: [7.7, 5.0]}\n",
+                                      "test");
+  validate(ok);
+  CHECK(ok.route.switching == WaypointSwitching::circle);
+  CHECK(ok.route.acceptance_radius_m == 250.0);
+  REQUIRE(ok.route.leg_speeds_mps.size() == 2);
+  CHECK(ok.route.leg_speeds_mps[1] == 5.0);
+  auto fails = [&](const std::string& yaml, const std::string& key) {
+    INFO(yaml);
+    try {
+      validate(apply_yaml_text(base, yaml, "test"));
+      FAIL("accepted");
+    } catch (const ConfigError& e) {
+      CHECK(std::string(e.what()).find(key) != std::string::npos);
+    }
+  };
+  fails("route: {waypoints_m: [[0, 0], [3000, 0], [3000, 3000]], leg_speeds_mps: [7.7]}\n", "route.leg_speeds_mps");
+  fails("route: {waypoints_m: [[0, 0], [3000, 0]], leg_speeds_mps: [0.5]}\n", "route.leg_speeds_mps[0]");
+  fails("route: {leg_speeds_mps: [.nan]}\n", "route.leg_speeds_mps[0]");
+  fails("route: {switching: nearest}\n", "route.switching");
+  fails("route: {acceptance_radius_m: -5}\n", "route.acceptance_radius_m");
 }

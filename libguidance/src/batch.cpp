@@ -8,14 +8,14 @@ namespace guidance {
 
 bool kernel_applies(const PreparedScenario& ps) {
   // The kernels integrate the Nomoto ship's exact cross-track form; other ships take the reference path.
-  return ps.scenario.ship.model == ShipModel::nomoto && ps.legs.size() == 1 &&
+  return ps.scenario.ship.model == ShipModel::nomoto && ps.legs.size() == 1 && ps.scenario.route.leg_speeds_mps.empty() &&
          ps.scenario.current.frame == CurrentFrame::earth && ps.steps > 0;
 }
 
 namespace {
 // A one-leg, earth-frame-current scenario of a 3-DOF ship (the full state is integrated).
 bool kernel_applies_3dof(const PreparedScenario& ps) {
-  return ps.scenario.ship.model != ShipModel::nomoto && ps.legs.size() == 1 &&
+  return ps.scenario.ship.model != ShipModel::nomoto && ps.legs.size() == 1 && ps.scenario.route.leg_speeds_mps.empty() &&
          ps.scenario.current.frame == CurrentFrame::earth && ps.steps > 0;
 }
 #if GUIDANCE_SIMD

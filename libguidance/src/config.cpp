@@ -284,8 +284,23 @@ void apply_ship(Ship& ship, const YAML::Node& n, const std::string& path, const 
 }
 
 void apply_route(Route& route, const YAML::Node& n, const std::string& source) {
-  const Section s(n, "route", source, {"waypoints_m", "switch_distance_m"});
+  const Section s(n, "route", source, {"waypoints_m", "switching", "switch_distance_m", "acceptance_radius_m", "leg_speeds_mps"});
+  s.choice<WaypointSwitching>("switching", route.switching,
+                              {{"along-track", WaypointSwitching::along_track}, {"circle", WaypointSwitching::circle}});
   s.number("switch_distance_m", route.switch_distance_m);
+  s.number("acceptance_radius_m", route.acceptance_radius_m);
+  if (s.has("leg_speeds_mps")) {
+    const YAML::Node v = s.node("leg_speeds_mps");
+    if (!v.IsSequence()) throw ConfigError("route.leg_speeds_mps", show(v), "must be a list of speeds, one per leg [m/s]", source);
+    route.leg_speeds_mps.clear();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      double u = 0.0;
+      const NotANumber why = read_number(v[i], u);
+      if (why != NotANumber::ok)
+        throw ConfigError("route.leg_speeds_mps[" + std::to_string(i) + "]", show(v[i]), number_rule(why, v[i], false), source);
+      route.leg_speeds_mps.push_back(u);
+    }
+  }
   if (!s.has("waypoints_m")) return;
   const YAML::Node w = s.node("waypoints_m");
   if (!w.IsSequence()) throw ConfigError("route.waypoints_m", show(w), "must be a list of [north_m, east_m] pairs", source);
@@ -706,6 +721,19 @@ void validate(const Scenario& s) {
          b.north_m, "must differ from the previous way-point");
   }
   must(s.route.switch_distance_m >= 0.0, "route.switch_distance_m", s.route.switch_distance_m, "must be >= 0 [m]");
+  if (!std::isnan(s.route.acceptance_radius_m))
+    must(s.route.acceptance_radius_m > 0.0, "route.acceptance_radius_m", s.route.acceptance_radius_m,
+         "must be > 0 [m] (leave it out for two ship lengths)");
+  const std::size_t n_legs = s.route.waypoints.size() - 1;
+  if (!s.route.leg_speeds_mps.empty()) {
+    must(s.route.leg_speeds_mps.size() == n_legs, "route.leg_speeds_mps", static_cast<double>(s.route.leg_speeds_mps.size()),
+         "must give one speed per leg (" + std::to_string(n_legs) + " legs), or be left out for the ship's speed throughout");
+    for (std::size_t i = 0; i < n_legs; ++i)
+      must(s.route.leg_speeds_mps[i] >= 0.2 * sh.speed_mps && s.route.leg_speeds_mps[i] <= 1.5 * sh.speed_mps,
+           "route.leg_speeds_mps[" + std::to_string(i) + "]", s.route.leg_speeds_mps[i],
+           "must be within [0.2, 1.5] x ship.speed_mps (" + show(sh.speed_mps) +
+               " m/s): the ship models are fitted about their design speed [m/s]");
+  }
   const InitialState& in = s.initial;
   must(std::isfinite(in.x_m), "initial.x_m", in.x_m, "must be a finite number [m]");
   must(std::isfinite(in.y_m), "initial.y_m", in.y_m, "must be a finite number [m]");
@@ -784,7 +812,12 @@ nlohmann::json to_json(const Scenario& s) {
         {"rudder_max_deg", rad_to_deg(s.ship.rudder_max_rad)},
         {"rudder_rate_max_degps", rad_to_deg(s.ship.rudder_rate_max_radps)}}},
       {"current", {{"speed_mps", s.current.speed_mps}, {"direction_deg", s.current.direction_deg}, {"frame", to_string(s.current.frame)}}},
-      {"route", {{"waypoints_m", wp}, {"switch_distance_m", s.route.switch_distance_m}}},
+      {"route",
+       {{"waypoints_m", wp},
+        {"switching", s.route.switching == WaypointSwitching::circle ? "circle" : "along-track"},
+        {"switch_distance_m", s.route.switch_distance_m},
+        {"acceptance_radius_m", acceptance_radius(s.route, s.ship.length_m)},
+        {"leg_speeds_mps", s.route.leg_speeds_mps}}},
       {"initial",
        {{"x_m", s.initial.x_m},
         {"y_m", s.initial.y_m},

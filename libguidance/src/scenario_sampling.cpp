@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include "guidance/angles.hpp"
+#include "guidance/ship_plant.hpp"
 
 namespace guidance {
 namespace {
@@ -67,7 +68,11 @@ std::vector<Scenario> sample_scenarios(const Scenario& base, const Uncertainty& 
     if (!dir.empty()) s.current.direction_deg = dir[i];
     if (!y0.empty()) s.initial.y_m = y0[i];
     if (!psi0.empty()) s.initial.psi_rad = deg_to_rad(psi0[i]);
-    if (!spd.empty()) s.ship.speed_mps = spd[i];
+    if (!spd.empty()) {
+      // A route's leg speeds are commands relative to the ship's speed: they scale with the draw.
+      for (double& leg_u : s.route.leg_speeds_mps) leg_u *= spd[i] / base.ship.speed_mps;
+      s.ship = ship_at_speed(s.ship, spd[i]);  // a Nomoto ship's K and T follow its speed
+    }
   }
   return out;
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace guidance {
@@ -12,10 +13,36 @@ struct Waypoint {
   double east_m = 0.0;   // y [m]
 };
 
+// When the ship leaves a leg for the next (Fossen 2021, sec. 12.4.1).
+enum class WaypointSwitching {
+  along_track,  // when the along-track distance to the leg's end falls to switch_distance_m
+  circle,       // when the ship is within acceptance_radius_m of the leg's end (circle of acceptance);
+                // a ship that misses the circle stays on the leg, as the rule says
+};
+
 struct Route {
   std::vector<Waypoint> waypoints{{0.0, 0.0}, {20000.0, 0.0}};  // at least two, consecutive ones distinct
-  double switch_distance_m = 0.0;  // switch legs when the along-track distance to the leg's end falls to this [m]
+  WaypointSwitching switching = WaypointSwitching::along_track;  // the leg-switching rule
+  double switch_distance_m = 0.0;  // along_track: switch when this far (along the leg) from its end [m]
+  double acceptance_radius_m = std::numeric_limits<double>::quiet_NaN();  // circle: radius [m]; NaN = 2 ship lengths
+  std::vector<double> leg_speeds_mps;  // commanded speed per leg [m/s], one per leg; empty = the ship's speed throughout
 };
+
+// The acceptance radius a route uses: its own, or two ship lengths (Fossen 2021's rule of thumb).
+inline double acceptance_radius(const Route& route, double ship_length_m) {
+  return std::isnan(route.acceptance_radius_m) ? 2.0 * ship_length_m : route.acceptance_radius_m;
+}
+
+// The leg-switching rule with its distance resolved (along-track distance or acceptance radius).
+struct LegSwitch {
+  WaypointSwitching rule = WaypointSwitching::along_track;
+  double distance_m = 0.0;  // switch_distance_m (along_track) or the acceptance radius (circle) [m]
+};
+
+inline LegSwitch leg_switch(const Route& route, double ship_length_m) {
+  if (route.switching == WaypointSwitching::circle) return {WaypointSwitching::circle, acceptance_radius(route, ship_length_m)};
+  return {WaypointSwitching::along_track, route.switch_distance_m};
+}
 
 // One leg, precomputed: start point, course and its sine/cosine, length.
 struct Leg {
@@ -61,6 +88,21 @@ std::size_t active_leg(const std::vector<Leg>& legs, std::size_t current, const 
   while (current + 1 < legs.size()) {
     const PathErrors<S> e = path_errors(legs[current], x, y);
     if (e.along < legs[current].length - switch_distance) break;
+    ++current;
+  }
+  return current;
+}
+
+// The same under either rule. Circle of acceptance: leave leg i once the ship is within the
+// radius of its end way-point, (x_end - x)^2 + (y_end - y)^2 <= R^2.
+template <class S>
+std::size_t active_leg(const std::vector<Leg>& legs, std::size_t current, const S& x, const S& y, const LegSwitch& rule) {
+  if (rule.rule == WaypointSwitching::along_track) return active_leg(legs, current, x, y, rule.distance_m);
+  const double r2 = rule.distance_m * rule.distance_m;
+  while (current + 1 < legs.size()) {
+    const S dx = x - legs[current + 1].x0;
+    const S dy = y - legs[current + 1].y0;
+    if (!(dx * dx + dy * dy <= r2)) break;
     ++current;
   }
   return current;

@@ -4,9 +4,12 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "guidance/nomoto_plant.hpp"
+#include "guidance/route.hpp"
 #include "guidance/ship.hpp"
 #include "guidance/ships/mariner_nonlinear.hpp"
 #include "guidance/ships/mmg.hpp"
@@ -19,17 +22,54 @@ using MmgPlant = ThreeDofPlant<MmgModel>;
 
 // Calls f(plant) with the ship's plant (NomotoPlant, MarinerNonlinearPlant or MmgPlant) and
 // returns what f returns; f is a generic lambda, instantiated once per model.
+// The plant of a ship whose model is known by type (one overload per model).
+inline NomotoPlant plant_for(const Ship& ship, std::type_identity<NomotoPlant>) { return NomotoPlant(ship); }
+inline MarinerNonlinearPlant plant_for(const Ship& ship, std::type_identity<MarinerNonlinearPlant>) {
+  return MarinerNonlinearPlant(MarinerNonlinear(ship.length_m, ship.speed_mps), ship);
+}
+inline MmgPlant plant_for(const Ship& ship, std::type_identity<MmgPlant>) {
+  return MmgPlant(MmgModel(ship.mmg, ship.length_m, ship.speed_mps), ship);
+}
+
 template <class F>
 decltype(auto) with_plant(const Ship& ship, F&& f) {
   switch (ship.model) {
     case ShipModel::mariner_nonlinear:
-      return f(MarinerNonlinearPlant(MarinerNonlinear(ship.length_m, ship.speed_mps), ship));
+      return f(plant_for(ship, std::type_identity<MarinerNonlinearPlant>{}));
     case ShipModel::mmg:
-      return f(MmgPlant(MmgModel(ship.mmg, ship.length_m, ship.speed_mps), ship));
+      return f(plant_for(ship, std::type_identity<MmgPlant>{}));
     case ShipModel::nomoto:
       break;
   }
-  return f(NomotoPlant(ship));
+  return f(plant_for(ship, std::type_identity<NomotoPlant>{}));
+}
+
+// The same ship commanded to another speed U (a route leg's speed):
+// - Nomoto: K and T scale so that the non-dimensional K' = K L/U and T' = T U/L stay (the usual
+//   assumption for a ship whose hull does not change; Fossen 2021, sec. 7.2); the speed changes at once.
+// - nonlinear Mariner: mariner.m's nominal speed U0 (its third argument); the surge equation balances there.
+// - MMG: the propeller revolutions of the straight run at U, solved again; the ship accelerates or
+//   slows to it through its surge equation.
+inline Ship ship_at_speed(const Ship& ship, double speed_mps) {
+  Ship s = ship;
+  s.speed_mps = speed_mps;
+  if (ship.model == ShipModel::nomoto) {
+    s.nomoto_K_per_s = ship.nomoto_K_per_s * speed_mps / ship.speed_mps;
+    s.nomoto_T_s = ship.nomoto_T_s * ship.speed_mps / speed_mps;
+  }
+  return s;
+}
+
+// One plant per route leg when the route commands a speed per leg; empty otherwise (the ship's own
+// plant drives every leg). Only for the ship models plant_for knows.
+template <class Plant>
+std::vector<Plant> plants_per_leg(const Ship& ship, const Route& route) {
+  std::vector<Plant> out;
+  if constexpr (requires { plant_for(ship, std::type_identity<Plant>{}); }) {
+    out.reserve(route.leg_speeds_mps.size());
+    for (double u : route.leg_speeds_mps) out.push_back(plant_for(ship_at_speed(ship, u), std::type_identity<Plant>{}));
+  }
+  return out;
 }
 
 // The first-order Nomoto ship that a ship's sway-yaw dynamics reduce to for small rudder angles

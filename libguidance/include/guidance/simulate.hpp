@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "guidance/angles.hpp"
@@ -27,6 +28,7 @@ struct PreparedScenario {
   explicit PreparedScenario(const Scenario& s)
       : scenario(s),
         legs(make_legs(s.route)),
+        leg_rule(leg_switch(s.route, s.ship.length_m)),
         current(s.current),
         rudder{s.ship.rudder_max_rad, s.ship.rudder_rate_max_radps},
         steps(s.steps()),
@@ -34,6 +36,7 @@ struct PreparedScenario {
         penalty_samples(penalty_sample_count(s.criterion, s.simulation.dt_s, steps)) {}
   Scenario scenario;
   std::vector<Leg> legs;
+  LegSwitch leg_rule;  // when to leave a leg (the route's rule, its distance resolved)
   CurrentModel current;
   RudderLimits rudder;
   std::int64_t steps;
@@ -78,11 +81,17 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
   // A ship with a steering servo limits the rudder's rate itself: the command is only saturated.
   const RudderLimits limits = plant.has_servo() ? RudderLimits{ps.rudder.max_rad, 0.0} : ps.rudder;
 
-  State s = plant.template initial<S>(sc.initial);
-  S delta_prev(plant.initial_rudder(sc.initial));
+  // A route that commands a speed per leg drives each leg with the ship at that speed.
+  const std::vector<Plant> leg_plants = plants_per_leg<Plant>(sc.ship, sc.route);
+  if (leg_plants.size() != sc.route.leg_speeds_mps.size())
+    throw std::invalid_argument("simulate: route.leg_speeds_mps needs a ship model that plant_for knows");
+  auto plant_on = [&](std::size_t i) -> const Plant& { return leg_plants.empty() ? plant : leg_plants[i]; };
+
+  State s = plant_on(0).template initial<S>(sc.initial);
+  S delta_prev(plant_on(0).initial_rudder(sc.initial));
   S y_int(0.0);
   S psi_e_prev(0.0);  // the autopilot's previous heading error (error-form derivative)
-  const double trim = feedforward_rad(sc.autopilot, straight_trim_rudder_rad(plant));
+  double trim = feedforward_rad(sc.autopilot, straight_trim_rudder_rad(plant_on(0)));
   std::size_t leg = 0;
   CostAccumulator<S> acc(sc.criterion, sc.ship.rudder_max_rad, dt);
   if (trace) trace->reserve(static_cast<std::size_t>(n) + 1);
@@ -99,17 +108,20 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
 
   for (std::int64_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
-    leg = active_leg(ps.legs, leg, Plant::x(s), Plant::y(s), sc.route.switch_distance_m);
+    const std::size_t leg_before = leg;
+    leg = active_leg(ps.legs, leg, Plant::x(s), Plant::y(s), ps.leg_rule);
+    const Plant& P = plant_on(leg);
+    if (leg != leg_before && !leg_plants.empty()) trim = feedforward_rad(sc.autopilot, straight_trim_rudder_rad(P));
     const Leg& L = ps.legs[leg];
     const PathErrors<S> e = path_errors(L, Plant::x(s), Plant::y(s));
-    const auto u = plant.guidance_speed(s);
+    const auto u = P.guidance_speed(s);
     const S psi_d = los_heading(sc.los.law, gains, u, L.course, e.cross_track, y_int);
     const S ap_e = autopilot_heading_error(psi_d, Plant::psi(s));
     if (k == 0) psi_e_prev = ap_e;  // no derivative on the first step
     const S cmd = pd_rudder_command(sc.autopilot, trim, ap_e, psi_e_prev, Plant::r(s), dt);
     psi_e_prev = ap_e;
     const S delta = apply_rudder_limits(limits, cmd, delta_prev, dt);  // to the steering gear
-    const S delta_ship = plant.rudder(s, delta);                       // at the ship
+    const S delta_ship = P.rudder(s, delta);                           // at the ship
 
     const S psi_e = sc.criterion.heading_error == HeadingErrorDef::path_minus_heading
                         ? ssa(S(L.course - Plant::psi(s)))
@@ -131,27 +143,27 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
       trace->push_back({t, value_of(Plant::x(s)), value_of(Plant::y(s)), value_of(Plant::psi(s)),
                         value_of(Plant::r(s)), value_of(delta_ship), value_of(cmd), value_of(psi_d),
                         value_of(e.cross_track), value_of(e.along), value_of(y_int), static_cast<int>(leg),
-                        value_of(plant.surge_of(s)), value_of(plant.sway_of(s))});
+                        value_of(P.surge_of(s)), value_of(P.sway_of(s))});
     }
 
     // ILOS integrator: forward Euler at the guidance rate, like a discrete autopilot would run it.
     if (has_law_state(sc.los.law)) y_int = y_int + dt * law_state_rate(sc.los.law, sc.los.ilos_form, gains, u, e.cross_track, y_int);
-    s = rk4_step(plant, s, delta, ps.current, dt);
+    s = rk4_step(P, s, delta, ps.current, dt);
     delta_prev = delta;
   }
 
-  leg = active_leg(ps.legs, leg, Plant::x(s), Plant::y(s), sc.route.switch_distance_m);
+  leg = active_leg(ps.legs, leg, Plant::x(s), Plant::y(s), ps.leg_rule);
   const PathErrors<S> e_end = path_errors(ps.legs[leg], Plant::x(s), Plant::y(s));
   RunResult<S> out{acc.cost(), acc.metrics(value_of(e_end.cross_track))};
   out.metrics.final_integral_state_m = value_of(y_int);
   if (trace) {
     const double t_end = static_cast<double>(n) * dt;
     const double d_last = value_of(delta_prev);
-    const double d_ship = value_of(plant.rudder(s, delta_prev));
+    const double d_ship = value_of(plant_on(leg).rudder(s, delta_prev));
     trace->push_back({t_end, value_of(Plant::x(s)), value_of(Plant::y(s)), value_of(Plant::psi(s)),
                       value_of(Plant::r(s)), d_ship, d_last, std::numeric_limits<double>::quiet_NaN(),
                       value_of(e_end.cross_track), value_of(e_end.along), value_of(y_int), static_cast<int>(leg),
-                      value_of(plant.surge_of(s)), value_of(plant.sway_of(s))});
+                      value_of(plant_on(leg).surge_of(s)), value_of(plant_on(leg).sway_of(s))});
   }
   bool finite = std::isfinite(value_of(out.cost.J));
   for (const S& v : s) finite = finite && std::isfinite(value_of(v));

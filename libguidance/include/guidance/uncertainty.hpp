@@ -26,7 +26,7 @@ struct Uncertainty {
   UncertainRange current_direction_deg;  // current.direction_deg, toward which the water flows [deg]
   UncertainRange initial_y_m;            // initial.y_m, the start's east offset (cross-track on the default route) [m]
   UncertainRange initial_psi_deg;        // initial.psi_deg, the start's heading [deg]
-  UncertainRange speed_mps;              // ship.speed_mps, the ship's speed through the water [m/s]
+  UncertainRange speed_mps;              // ship.speed_mps through the water [m/s] (Nomoto K, T scale with it; leg speeds too)
   int samples = 64;                      // scenarios every candidate is scored on (the same ones for all: common random numbers)
   std::uint64_t seed = 1;                // seed of the tuning sample
   int check_samples = 256;               // scenarios of the out-of-sample check of the answer
