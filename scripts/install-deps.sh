@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   python3                # the CLI tests' JSON checks and the fuzz corpus seeding
+  python3-yaml           # the route report's replay configs (scripts/route_report.py and its freshness test)
   libnlopt-cxx-dev       # NLopt 2.7 C++ API (nlopt.hpp, nlopt_cxx)
   libceres-dev           # Ceres Solver 2.1
   libcli11-dev           # CLI11 2.1

@@ -75,6 +75,8 @@ if(GUIDANCE_BUILD_APPS)
   add_test(NAME cli.report-fresh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_fresh_test.sh
     $<TARGET_FILE:tune-los> $<TARGET_FILE:sim-los> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.report-fresh PROPERTIES TIMEOUT 120)
+  add_test(NAME cli.routes-fresh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/routes_fresh_test.sh
+    $<TARGET_FILE:sim-los> ${PROJECT_SOURCE_DIR})
   add_test(NAME cli.outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_cli_test.sh $<TARGET_FILE:sim-los>
     $<TARGET_FILE:tune-los> $<TARGET_FILE:voyage> $<TARGET_FILE:landscape-los> $<TARGET_FILE:bench-los> $<TARGET_FILE:los-report>)
 endif()

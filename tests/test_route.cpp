@@ -106,3 +106,51 @@ TEST_CASE("route keys: switching, acceptance radius and leg speeds are read and 
   fails("route: {switching: nearest}\n", "route.switching");
   fails("route: {acceptance_radius_m: -5}\n", "route.acceptance_radius_m");
 }
+
+TEST_CASE("the distance to the route is the nearest leg's, signed to starboard, and Pe on one leg", "[route]") {
+  Route r;
+  r.waypoints = {{0, 0}, {1000, 0}, {1000, 1000}};  // north, then east: a starboard turn
+  const auto legs = make_legs(r);
+  CHECK(route_cross_track(legs, 900.0, 0.0) == 0.0);
+  CHECK(route_cross_track(legs, 1100.0, 500.0) == Approx(-100.0).epsilon(1e-12));   // north of the east leg: port
+  CHECK(route_cross_track(legs, 500.0, 30.0) == Approx(30.0).epsilon(1e-12));       // east of the north leg: starboard
+  CHECK(route_cross_track(legs, 1100.0, -100.0) == Approx(-std::sqrt(2.0) * 100.0).epsilon(1e-12));  // outside the corner
+  CHECK(route_cross_track(legs, 950.0, 40.0) == Approx(40.0).epsilon(1e-12));       // inside the corner: the nearer leg
+  CHECK(route_cross_track(legs, -300.0, 20.0) == Approx(20.0).epsilon(1e-12));      // the first leg runs back
+  CHECK(route_cross_track(legs, 1000.0 - 80.0, 5000.0) == Approx(80.0).epsilon(1e-12));  // the last runs on
+  Route one;
+  one.waypoints = {{0, 0}, {100, 100}};
+  const auto l1 = make_legs(one);
+  for (double x : {-500.0, 0.0, 37.0, 5000.0})
+    for (double y : {-80.0, 3.0, 900.0}) CHECK(route_cross_track(l1, x, y) == path_errors(l1.front(), x, y).cross_track);
+}
+
+TEST_CASE("on a route with turns the criterion scores the distance to the route, not the jump at a switch", "[route][simulation]") {
+  Scenario sc = default_scenario(Mode::coastal);
+  sc.current.speed_mps = 0.0;
+  sc.initial.y_m = 0.0;
+  sc.los.law = LosLaw::lookahead;
+  sc.los.lookahead_m = 300.0;
+  sc.route.waypoints = {{0, 0}, {3000, 0}, {3000, 12000}};
+  sc.route.switching = WaypointSwitching::circle;
+  sc.route.acceptance_radius_m = 400.0;
+  sc.simulation = {0.5, 2000.0};
+  sc.criterion.settling_time_s = 10.0;
+  validate(sc);
+  Trace by_route;
+  const RunResult<double> a = simulate(sc, &by_route);
+  sc.criterion.cross_track = CrossTrackDef::active_leg;
+  Trace by_leg;
+  const RunResult<double> b = simulate(sc, &by_leg);
+  // At the switch, 400 m before a 90 deg corner, Pe to the new leg jumps to about 400 m; the ship is on the route.
+  CHECK(b.metrics.max_abs_cross_track_after_settling_m > 350.0);
+  CHECK(a.metrics.max_abs_cross_track_after_settling_m < 0.5 * b.metrics.max_abs_cross_track_after_settling_m);
+  CHECK(a.cost.J < b.cost.J);
+  // The guidance is the same: the same track, only the score differs.
+  REQUIRE(by_route.size() == by_leg.size());
+  for (std::size_t k = 0; k < by_route.size(); k += 97) {
+    CHECK(by_route[k].x_m == by_leg[k].x_m);
+    CHECK(by_leg[k].route_error_m == by_leg[k].cross_track_m);
+    CHECK(std::abs(by_route[k].route_error_m) <= std::abs(by_route[k].cross_track_m) + 1e-9);
+  }
+}

@@ -482,13 +482,15 @@ void apply_document(Scenario& sc, const YAML::Node& root, const std::string& sou
     }
   }
   if (top.has("criterion")) {
-    const Section s(top.node("criterion"), "criterion", source, {"w_heading", "w_rudder", "heading_error", "settling_time_s", "penalty"});
+    const Section s(top.node("criterion"), "criterion", source, {"w_heading", "w_rudder", "heading_error", "cross_track", "settling_time_s", "penalty"});
     s.number("w_heading", sc.criterion.w_heading);
     s.number("w_rudder", sc.criterion.w_rudder);
     s.number("settling_time_s", sc.criterion.settling_time_s);
     s.choice<HeadingErrorDef>("heading_error", sc.criterion.heading_error,
                               {{"path-minus-heading", HeadingErrorDef::path_minus_heading},
                                {"desired-minus-heading", HeadingErrorDef::desired_minus_heading}});
+    s.choice<CrossTrackDef>("cross_track", sc.criterion.cross_track,
+                            {{"route", CrossTrackDef::route}, {"active-leg", CrossTrackDef::active_leg}});
     if (s.has("penalty")) {
       const Section p(s.node("penalty"), "criterion.penalty", source, {"corridor_m", "weight", "scale", "form", "start_s"});
       // start_s: a time, or `settling` (criterion.settling_time_s, the default).
@@ -841,6 +843,7 @@ nlohmann::json to_json(const Scenario& s) {
        {{"w_heading", s.criterion.w_heading},
         {"w_rudder", s.criterion.w_rudder},
         {"heading_error", to_string(s.criterion.heading_error)},
+        {"cross_track", to_string(s.criterion.cross_track)},
         {"settling_time_s", s.criterion.settling_time_s},
         {"penalty",
          {{"corridor_m", s.criterion.penalty.corridor_m},

@@ -13,7 +13,7 @@ namespace guidance {
 
 void write_trace_csv(std::ostream& out, const Trace& trace) {
   out << "t_s,x_m,y_m,psi_deg,r_degps,delta_deg,delta_cmd_deg,psi_d_deg,cross_track_m,along_track_m,y_int_m,leg,"
-         "u_mps,v_mps,speed_mps,drift_deg\n";
+         "u_mps,v_mps,speed_mps,drift_deg,route_error_m\n";
   out << std::setprecision(10);
   for (const TraceSample& s : trace) {
     out << s.t_s << ',' << s.x_m << ',' << s.y_m << ',' << rad_to_deg(s.psi_rad) << ',' << rad_to_deg(s.r_radps) << ','
@@ -22,7 +22,8 @@ void write_trace_csv(std::ostream& out, const Trace& trace) {
     else out << rad_to_deg(s.psi_d_rad);
     // Drift angle as the MMG method defines it, beta = atan2(-v, u): positive in a starboard turn.
     out << ',' << s.cross_track_m << ',' << s.along_track_m << ',' << s.y_int_m << ',' << s.leg << ',' << s.u_mps << ','
-        << s.v_mps << ',' << std::hypot(s.u_mps, s.v_mps) << ',' << rad_to_deg(std::atan2(-s.v_mps, s.u_mps)) << '\n';
+        << s.v_mps << ',' << std::hypot(s.u_mps, s.v_mps) << ',' << rad_to_deg(std::atan2(-s.v_mps, s.u_mps)) << ','
+        << s.route_error_m << '\n';
   }
 }
 
@@ -36,17 +37,17 @@ LimitCycleCheck check_limit_cycle(const Trace& trace, double settling_time_s, do
   const double dt = s[1]->t_s - s[0]->t_s;
   c.settled_s = dt * static_cast<double>(s.size());
   double mean = 0.0;
-  for (const TraceSample* p : s) mean += p->cross_track_m / static_cast<double>(s.size());
+  for (const TraceSample* p : s) mean += p->route_error_m / static_cast<double>(s.size());
   const double sat_level = rudder_max_rad * (1.0 - 1e-9);
   const std::size_t third = s.size() / 3;
   double first = 0.0, last = 0.0, t_first = 0.0, t_last = 0.0;
   for (std::size_t k = 0; k < s.size(); ++k) {
-    const double e = s[k]->cross_track_m - mean;
+    const double e = s[k]->route_error_m - mean;
     if (std::abs(s[k]->delta_rad) >= sat_level) c.saturated_s += dt;
     c.amplitude_m = std::max(c.amplitude_m, std::abs(e));
     if (k < third) first = std::max(first, std::abs(e));
     if (k >= s.size() - third) last = std::max(last, std::abs(e));
-    if (k > 0 && (e > 0.0) != (s[k - 1]->cross_track_m - mean > 0.0)) {
+    if (k > 0 && (e > 0.0) != (s[k - 1]->route_error_m - mean > 0.0)) {
       if (c.crossings == 0) t_first = s[k]->t_s;
       t_last = s[k]->t_s;
       ++c.crossings;

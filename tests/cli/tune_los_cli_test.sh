@@ -124,7 +124,7 @@ check "--out result.json = stdout" cmp -s od/result.json out.txt
 check "history.csv header" [ "$(head -n 1 od/history.csv 2>/dev/null)" = "iteration,evaluations,best_J,current_J" ]
 check "history.csv has generations + 1 = $((generations + 1)) rows" [ "$(($(wc -l < od/history.csv) - 1))" -eq $((generations + 1)) ]
 check "best_run.csv header" \
-  [ "$(head -n 1 od/best_run.csv 2>/dev/null)" = "t_s,x_m,y_m,psi_deg,r_degps,delta_deg,delta_cmd_deg,psi_d_deg,cross_track_m,along_track_m,y_int_m,leg,u_mps,v_mps,speed_mps,drift_deg" ]
+  [ "$(head -n 1 od/best_run.csv 2>/dev/null)" = "t_s,x_m,y_m,psi_deg,r_degps,delta_deg,delta_cmd_deg,psi_d_deg,cross_track_m,along_track_m,y_int_m,leg,u_mps,v_mps,speed_mps,drift_deg,route_error_m" ]
 check "best_run.csv: 1200 samples + final state + header" [ "$(wc -l < od/best_run.csv)" -eq 1202 ]
 check "gains.yaml has the tuned K1" grep -q "^K1: $(jget od/result.json K1)\( \|\$\)" od/gains.yaml
 check "gains.json has the tuned K2" grep -q "\"K2\": $(jget od/result.json K2)" od/gains.json

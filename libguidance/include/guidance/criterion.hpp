@@ -25,6 +25,13 @@ enum class PenaltyForm {
   linear,     // weight * mean(max(0, |Pe| - corridor)) / scale     [scale in m]
 };
 
+// What the corridor metrics and the penalty measure on a route of several legs (one leg: both are Pe).
+enum class CrossTrackDef {
+  route,       // the signed distance to the route's polyline (nearest point of any leg; the first leg extended
+               // back, the last one on): a switch to the next leg does not make the ship "leave" the route
+  active_leg,  // Pe to the leg the guidance follows: jumps by about R sin(turn) at each early switch
+};
+
 struct PenaltyOptions {
   bool enabled = true;          // coastal mode turns it on, ocean mode off
   double corridor_m = 10.0;     // half-width of the corridor around the path [m]
@@ -41,6 +48,7 @@ struct CriterionOptions {
   double w_heading = 0.5;       // Koyama weight on mean(psi_e^2) (path lengthening) [-]
   double w_rudder = 4.0;        // Koyama weight on mean(delta^2) (rudder drag) [-]
   HeadingErrorDef heading_error = HeadingErrorDef::path_minus_heading;  // which eq. 21b reading
+  CrossTrackDef cross_track = CrossTrackDef::route;  // what the corridor metrics and penalty measure (several legs)
   PenaltyOptions penalty;       // coastal corridor penalty
   double settling_time_s = 500.0;  // metrics "after settling" start here [s]
 };

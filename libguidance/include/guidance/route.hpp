@@ -108,4 +108,34 @@ std::size_t active_leg(const std::vector<Leg>& legs, std::size_t current, const 
   return current;
 }
 
+// Signed distance from the route's polyline: the nearest point over every leg (the first leg
+// extended backwards, the last one onwards, as the guidance follows them), signed as Pe of the leg
+// that holds it (positive to starboard; outside a corner both legs give the same sign). One leg:
+// exactly its Pe.
+template <class S>
+S route_cross_track(const std::vector<Leg>& legs, const S& x, const S& y) {
+  using std::abs;
+  using std::sqrt;
+  const PathErrors<S> e0 = path_errors(legs.front(), x, y);
+  if (legs.size() == 1) return e0.cross_track;
+  S best_d(0.0), best_signed(0.0);
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const Leg& L = legs[i];
+    const PathErrors<S> e = i == 0 ? e0 : path_errors(L, x, y);
+    S d;
+    if (i > 0 && e.along < 0.0) d = sqrt(e.along * e.along + e.cross_track * e.cross_track);  // before the leg's start
+    else if (i + 1 < legs.size() && e.along > L.length) {
+      const S over = e.along - L.length;  // past the leg's end
+      d = sqrt(over * over + e.cross_track * e.cross_track);
+    } else {
+      d = abs(e.cross_track);
+    }
+    if (i == 0 || d < best_d) {
+      best_d = d;
+      best_signed = e.cross_track < 0.0 ? S(-d) : d;
+    }
+  }
+  return best_signed;
+}
+
 }  // namespace guidance

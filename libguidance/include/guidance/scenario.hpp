@@ -69,6 +69,7 @@ inline const char* to_string(HeadingErrorDef h) {
   return h == HeadingErrorDef::path_minus_heading ? "path-minus-heading" : "desired-minus-heading";
 }
 inline const char* to_string(DerivativeForm d) { return d == DerivativeForm::error ? "error" : "measurement"; }
+inline const char* to_string(CrossTrackDef c) { return c == CrossTrackDef::route ? "route" : "active-leg"; }
 inline const char* to_string(PenaltyForm f) { return f == PenaltyForm::quadratic ? "quadratic" : "linear"; }
 
 }  // namespace guidance

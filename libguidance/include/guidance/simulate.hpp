@@ -64,6 +64,7 @@ struct TraceSample {
   double t_s, x_m, y_m, psi_rad, r_radps, delta_rad, delta_cmd_rad, psi_d_rad, cross_track_m, along_track_m, y_int_m;
   int leg;
   double u_mps, v_mps;
+  double route_error_m;  // what the criterion scored: Pe, or the distance to the route (criterion.cross_track)
 };
 using Trace = std::vector<TraceSample>;
 
@@ -93,6 +94,7 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
   S psi_e_prev(0.0);  // the autopilot's previous heading error (error-form derivative)
   double trim = feedforward_rad(sc.autopilot, straight_trim_rudder_rad(plant_on(0)));
   std::size_t leg = 0;
+  const bool score_route = ps.legs.size() > 1 && sc.criterion.cross_track == CrossTrackDef::route;
   CostAccumulator<S> acc(sc.criterion, sc.ship.rudder_max_rad, dt);
   if (trace) trace->reserve(static_cast<std::size_t>(n) + 1);
   const PenaltyOptions& pen = sc.criterion.penalty;
@@ -123,17 +125,19 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
     const S delta = apply_rudder_limits(limits, cmd, delta_prev, dt);  // to the steering gear
     const S delta_ship = P.rudder(s, delta);                           // at the ship
 
+    // What the corridor metrics and the penalty see: Pe on one leg, on several the route's choice.
+    const S pe_score = score_route ? route_cross_track(ps.legs, Plant::x(s), Plant::y(s)) : e.cross_track;
     const S psi_e = sc.criterion.heading_error == HeadingErrorDef::path_minus_heading
                         ? ssa(S(L.course - Plant::psi(s)))
                         : ssa(S(psi_d - Plant::psi(s)));
-    acc.add(t, psi_e, delta_ship, e.cross_track);
+    acc.add(t, psi_e, delta_ship, pe_score);
     if (residuals) {
       using std::abs;
       using std::sqrt;
       residuals->push_back(r_heading * psi_e);
       residuals->push_back(r_rudder * delta_ship);
       if (pen.enabled) {
-        const S excess = abs(e.cross_track) - pen.corridor_m;
+        const S excess = abs(pe_score) - pen.corridor_m;
         if (!(excess > 0.0) || t < ps.penalty_start_s) residuals->push_back(S(0.0));
         else if (pen.form == PenaltyForm::quadratic) residuals->push_back(r_penalty * excess);
         else residuals->push_back(r_penalty * sqrt(excess));
@@ -143,7 +147,7 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
       trace->push_back({t, value_of(Plant::x(s)), value_of(Plant::y(s)), value_of(Plant::psi(s)),
                         value_of(Plant::r(s)), value_of(delta_ship), value_of(cmd), value_of(psi_d),
                         value_of(e.cross_track), value_of(e.along), value_of(y_int), static_cast<int>(leg),
-                        value_of(P.surge_of(s)), value_of(P.sway_of(s))});
+                        value_of(P.surge_of(s)), value_of(P.sway_of(s)), value_of(pe_score)});
     }
 
     // ILOS integrator: forward Euler at the guidance rate, like a discrete autopilot would run it.
@@ -154,7 +158,8 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
 
   leg = active_leg(ps.legs, leg, Plant::x(s), Plant::y(s), ps.leg_rule);
   const PathErrors<S> e_end = path_errors(ps.legs[leg], Plant::x(s), Plant::y(s));
-  RunResult<S> out{acc.cost(), acc.metrics(value_of(e_end.cross_track))};
+  const S pe_end = score_route ? route_cross_track(ps.legs, Plant::x(s), Plant::y(s)) : e_end.cross_track;
+  RunResult<S> out{acc.cost(), acc.metrics(value_of(pe_end))};
   out.metrics.final_integral_state_m = value_of(y_int);
   if (trace) {
     const double t_end = static_cast<double>(n) * dt;
@@ -163,7 +168,7 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
     trace->push_back({t_end, value_of(Plant::x(s)), value_of(Plant::y(s)), value_of(Plant::psi(s)),
                       value_of(Plant::r(s)), d_ship, d_last, std::numeric_limits<double>::quiet_NaN(),
                       value_of(e_end.cross_track), value_of(e_end.along), value_of(y_int), static_cast<int>(leg),
-                      value_of(plant_on(leg).surge_of(s)), value_of(plant_on(leg).sway_of(s))});
+                      value_of(plant_on(leg).surge_of(s)), value_of(plant_on(leg).sway_of(s)), value_of(pe_end)});
   }
   bool finite = std::isfinite(value_of(out.cost.J));
   for (const S& v : s) finite = finite && std::isfinite(value_of(v));
