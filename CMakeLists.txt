@@ -43,6 +43,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_subdirectory(libguidance)
 add_subdirectory(libcolav)
+add_subdirectory(libvoyage)
 add_subdirectory(optimizers)
 if(GUIDANCE_BUILD_APPS)
   find_package(CLI11 REQUIRED)

@@ -17,13 +17,13 @@
 #include "cli_options.hpp"
 #include "exit_codes.hpp"
 #include "guidance/version.hpp"
-#include "guidance/voyage/json_lines_writer.hpp"
-#include "guidance/voyage/voyage_decoder.hpp"
+#include "voyage/json_lines_writer.hpp"
+#include "voyage/voyage_decoder.hpp"
 #include "output_files.hpp"
 #include "run_guarded.hpp"
 
 using namespace guidance;
-using namespace guidance::voyage;
+using namespace voyage;
 
 namespace {
 

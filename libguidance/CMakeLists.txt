@@ -72,23 +72,3 @@ install(TARGETS guidance EXPORT guidanceTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/guidance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/include/guidance/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guidance)
-
-# Voyage data (seed 002): NMEA 0183 framing and sentences, AIS reassembly and messages. Its own
-# library with no dependency beyond the standard library, so the fuzz build (clang, libFuzzer)
-# compiles just these files.
-add_library(guidance_voyage
-  src/voyage/nmea_frame.cpp
-  src/voyage/nmea_sentences.cpp
-  src/voyage/ais_bits.cpp
-  src/voyage/ais_message.cpp
-  src/voyage/ais_met_hydro.cpp
-  src/voyage/voyage_decoder.cpp
-  src/voyage/json_lines_writer.cpp)
-add_library(guidance::voyage ALIAS guidance_voyage)
-target_include_directories(guidance_voyage PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(guidance_voyage PRIVATE -Wall -Wextra -Wpedantic)
-set_target_properties(guidance_voyage PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME voyage)
-install(TARGETS guidance_voyage EXPORT guidanceTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

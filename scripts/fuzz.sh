@@ -9,7 +9,7 @@ seconds=${1:-60}
 out="$root/build-fuzz"
 mkdir -p "$out/corpus"
 clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I"$root/libguidance/include" "$root"/libguidance/src/voyage/*.cpp "$root/tests/fuzz/fuzz_voyage.cpp" \
+  -I"$root/libvoyage/include" "$root"/libvoyage/src/*.cpp "$root/tests/fuzz/fuzz_voyage.cpp" \
   -o "$out/fuzz_voyage"
 # Seeds: every line of the conformance corpora as a one-line stream (prefix byte 0: lenient
 # stream), plus each whole file in strict mode (prefix byte 2).

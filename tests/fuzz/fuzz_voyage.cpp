@@ -15,12 +15,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "guidance/voyage/ais_bits.hpp"
-#include "guidance/voyage/ais_message.hpp"
-#include "guidance/voyage/json_lines_writer.hpp"
-#include "guidance/voyage/voyage_decoder.hpp"
+#include "voyage/ais_bits.hpp"
+#include "voyage/ais_message.hpp"
+#include "voyage/json_lines_writer.hpp"
+#include "voyage/voyage_decoder.hpp"
 
-using namespace guidance::voyage;
+using namespace voyage;
 
 namespace {
 

@@ -7,11 +7,11 @@
 #include <iostream>
 #include <set>
 
-#include "guidance/voyage/ais_bits.hpp"
+#include "voyage/ais_bits.hpp"
 #include "test_support.hpp"
 
 using namespace voyage_test;
-using guidance::voyage::Reject;
+using voyage::Reject;
 
 namespace {
 
@@ -135,7 +135,7 @@ json find_case(const std::vector<json>& truth, int case_no) {
 }
 
 // The one AIS record of a single line.
-json decode_one(const std::string& line, guidance::voyage::DecoderOptions o = {}) {
+json decode_one(const std::string& line, voyage::DecoderOptions o = {}) {
   const auto recs = ais_records(decode_line(line, o));
   REQUIRE(recs.size() == 1);
   return recs[0];
@@ -181,10 +181,10 @@ TEST_CASE("AIS disagreements follow the README", "[ais][corpus]") {
     const json rec = decode_one("!AIVDM,1,1,,A,H7lca<@P5<qE9w3F22222222220,2*2F");
     CHECK(rec["type"] == 24);
     CHECK(rec["shipname"] == "HASNUR_05");
-    CHECK(guidance::voyage::sixbit_char(31) == '_');
-    CHECK(guidance::voyage::sixbit_char(39) == '\'');
-    CHECK(guidance::voyage::sixbit_char(0) == '@');
-    CHECK(guidance::voyage::sixbit_char(32) == ' ');
+    CHECK(voyage::sixbit_char(31) == '_');
+    CHECK(voyage::sixbit_char(39) == '\'');
+    CHECK(voyage::sixbit_char(0) == '@');
+    CHECK(voyage::sixbit_char(32) == ' ');
   }
   SECTION("'@' padding: the text ends at the first '@', trailing blanks dropped (gpsd; libais keeps it)") {
     // Armour six-bit values into payload characters (0..39 -> '0'..'W', 40..63 -> '`'..'w').
@@ -193,7 +193,7 @@ TEST_CASE("AIS disagreements follow the README", "[ais][corpus]") {
       for (int v : vals) s += static_cast<char>(v < 40 ? v + 48 : v + 56);
       return s;
     };
-    guidance::voyage::AisBits b;
+    voyage::AisBits b;
     // "@@J130B": the README's example; a leading '@' means "not available" -> "".
     REQUIRE(b.append(armour({0, 0, 10, 49, 51, 48, 2})) == Reject::none);
     CHECK(b.text(0, 7).empty());
@@ -270,7 +270,7 @@ void check_accounting(const Decoded& d) {
 
 std::set<std::string> reasons(const Decoded& d) {
   std::set<std::string> out;
-  for (const auto& r : d.hard_rejects()) out.insert(std::string(guidance::voyage::to_string(r.reason)));
+  for (const auto& r : d.hard_rejects()) out.insert(std::string(voyage::to_string(r.reason)));
   return out;
 }
 
@@ -281,7 +281,7 @@ TEST_CASE("malformed.nmea: every case gets its expected outcome, lenient and str
   const auto file = read_lines(dir / "malformed.nmea");
   const auto cases = malformed_cases(dir);
   REQUIRE(cases.size() == 51);
-  guidance::voyage::DecoderOptions strict;
+  voyage::DecoderOptions strict;
   strict.strict = true;
   std::size_t checked = 0;
   for (const auto& c : cases) {

@@ -8,8 +8,8 @@
 #include "test_support.hpp"
 
 using namespace voyage_test;
-using guidance::voyage::DecoderOptions;
-using guidance::voyage::Reject;
+using voyage::DecoderOptions;
+using voyage::Reject;
 
 namespace {
 
@@ -58,11 +58,11 @@ std::vector<json> of_type(const Decoded& d, int type) {
 
 std::multiset<std::string> reasons(const Decoded& d) {
   std::multiset<std::string> out;
-  for (const auto& r : d.hard_rejects()) out.insert(std::string(guidance::voyage::to_string(r.reason)));
+  for (const auto& r : d.hard_rejects()) out.insert(std::string(voyage::to_string(r.reason)));
   return out;
 }
 
-std::uint64_t sum_outcomes(const guidance::voyage::DecodeSummary& s) {
+std::uint64_t sum_outcomes(const voyage::DecodeSummary& s) {
   std::uint64_t n = 0;
   for (auto v : s.outcomes) n += v;
   return n;
@@ -368,10 +368,10 @@ TEST_CASE("JSON-lines writer: every corpus record parses, numbers stay numbers",
       ++files;
       INFO(name);
       const auto lines = read_lines(e.path());
-      guidance::voyage::JsonLinesWriter writer({name, true});
+      voyage::JsonLinesWriter writer({name, true});
       CollectingSink collect;
       {
-        guidance::voyage::VoyageDecoder dw(writer), dc(collect);
+        voyage::VoyageDecoder dw(writer), dc(collect);
         for (const auto& l : lines) {
           dw.feed(l);
           dc.feed(l);
@@ -439,8 +439,8 @@ TEST_CASE("adversarial framing: long lines, many fields, short tag blocks on fra
   }
   SECTION("a number with more digits than any field resolution still writes valid JSON") {
     const std::string line = with_checksum("HEHDT,0." + std::string(70, '0') + "1,T", '$');
-    guidance::voyage::JsonLinesWriter w;
-    guidance::voyage::VoyageDecoder dec(w);
+    voyage::JsonLinesWriter w;
+    voyage::VoyageDecoder dec(w);
     dec.feed(line);
     dec.finish();
     REQUIRE(!w.records().empty());

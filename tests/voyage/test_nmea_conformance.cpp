@@ -14,7 +14,7 @@
 #include "test_support.hpp"
 
 using namespace voyage_test;
-using guidance::voyage::Reject;
+using voyage::Reject;
 
 namespace {
 
@@ -144,13 +144,13 @@ bool same_value(const json& got, const json& want) {
 
 std::set<std::string> hard_reasons(const Decoded& d) {
   std::set<std::string> out;
-  for (const auto& r : d.hard_rejects()) out.insert(std::string(guidance::voyage::to_string(r.reason)));
+  for (const auto& r : d.hard_rejects()) out.insert(std::string(voyage::to_string(r.reason)));
   return out;
 }
 
 std::set<std::string> all_reasons(const Decoded& d) {
   std::set<std::string> out;
-  for (const auto& r : d.rejects) out.insert(std::string(guidance::voyage::to_string(r.reason)));
+  for (const auto& r : d.rejects) out.insert(std::string(voyage::to_string(r.reason)));
   return out;
 }
 
@@ -160,7 +160,7 @@ TEST_CASE("synthetic_marine: every case means what expect.jsonl says", "[nmea][c
   CORPUS_OR_SKIP(dir, "nmea");
   std::map<std::string, const Expect*> table;
   for (const auto& e : synthetic_expectations()) table[e.id] = &e;
-  guidance::voyage::DecoderOptions strict;
+  voyage::DecoderOptions strict;
   strict.strict = true;
   std::size_t cases = 0, fields = 0;
   for (const auto& c : read_jsonl(dir / "synthetic_marine.expect.jsonl")) {
@@ -557,10 +557,10 @@ void compare_line(const std::string& stem, const json& t, NmeaStats& st) {
   INFO(stem << ":" << t["line"] << " " << raw);
   if (d.records.empty()) {
     const ExplainedReject* e = explanation(stem, t["line"].get<std::uint64_t>());
-    INFO("rejects: " << (d.rejects.empty() ? "" : std::string(guidance::voyage::to_string(d.rejects[0].reason))));
+    INFO("rejects: " << (d.rejects.empty() ? "" : std::string(voyage::to_string(d.rejects[0].reason))));
     REQUIRE(e != nullptr);  // an unexplained reject of a sentence pynmea2 parses
     REQUIRE(d.rejects.size() == 1);
-    CHECK(guidance::voyage::to_string(d.rejects[0].reason) == e->reason);
+    CHECK(voyage::to_string(d.rejects[0].reason) == e->reason);
     return;
   }
   REQUIRE(d.records.size() == 1);

@@ -10,9 +10,9 @@
 #include "test_support.hpp"
 
 using namespace voyage_test;
-using guidance::voyage::DecoderOptions;
-using guidance::voyage::Reject;
-using guidance::voyage::TimeSource;
+using voyage::DecoderOptions;
+using voyage::Reject;
+using voyage::TimeSource;
 
 namespace {
 
@@ -88,7 +88,7 @@ const RejectRecord* first_of(const Decoded& d, Reject r) {
 // The detail of the only reject of `reason` in `d` (fails when there is none).
 std::string detail_of(const Decoded& d, Reject reason) {
   const RejectRecord* r = first_of(d, reason);
-  INFO("expected a " << guidance::voyage::to_string(reason));
+  INFO("expected a " << voyage::to_string(reason));
   REQUIRE(r != nullptr);
   CHECK_FALSE(r->detail.empty());
   return r->detail;
@@ -205,7 +205,7 @@ TEST_CASE("every reject in the malformed corpus files has a detail saying what w
       const Decoded d = decode_file(dir / f, o);
       REQUIRE_FALSE(d.hard_rejects().empty());
       for (const auto& r : d.rejects) {  // skips included
-        INFO("line " << r.line << " " << guidance::voyage::to_string(r.reason) << ": " << r.text);
+        INFO("line " << r.line << " " << voyage::to_string(r.reason) << ": " << r.text);
         CHECK_FALSE(r.detail.empty());
         if (r.reason == Reject::bad_checksum) CHECK((has(r.detail, "computed") || has(r.detail, "hex")));
         if (r.reason == Reject::illegal_character) CHECK(has(r.detail, "at column"));
@@ -266,7 +266,7 @@ TEST_CASE("every reject reason comes with a detail naming what was wrong", "[sum
 }
 
 TEST_CASE("reject text: the offending sentence, cut at kMaxRejectText bytes and flagged", "[summary][rejects]") {
-  namespace gv = guidance::voyage;
+  namespace gv = ::voyage;
   SECTION("a line of several sentences echoes only the bad one") {
     const std::string bad = wrong_checksum("HEHDT,1.0,T");
     const Decoded d = decode_line("2014-08-01T00:00:00Z " + kHdt + bad + kRot);
@@ -301,7 +301,7 @@ TEST_CASE("reject text: the offending sentence, cut at kMaxRejectText bytes and 
 }
 
 TEST_CASE("random bytes: rejects in proportion to the input, no garbage in the sentence-type tally", "[summary][rejects]") {
-  namespace gv = guidance::voyage;
+  namespace gv = ::voyage;
   std::mt19937 gen(20240901);
   std::string data(256 * 1024, '\0');
   for (auto& c : data) c = static_cast<char>(gen() & 0xFF);

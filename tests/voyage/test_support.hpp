@@ -20,14 +20,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "guidance/voyage/json_lines_writer.hpp"
-#include "guidance/voyage/reject.hpp"
-#include "guidance/voyage/voyage_decoder.hpp"
+#include "voyage/json_lines_writer.hpp"
+#include "voyage/reject.hpp"
+#include "voyage/voyage_decoder.hpp"
 
 namespace voyage_test {
 
 using nlohmann::json;
-namespace gv = guidance::voyage;
+namespace gv = ::voyage;
 
 // One reject or skip event as the decoder reported it (copied: the views die with the call).
 struct RejectRecord {

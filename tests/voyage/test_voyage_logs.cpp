@@ -6,17 +6,17 @@
 #include "test_support.hpp"
 
 using namespace voyage_test;
-using guidance::voyage::Reject;
+using voyage::Reject;
 
 namespace {
 
-std::uint64_t count_of(const guidance::voyage::DecodeSummary& s, const std::string& address) {
+std::uint64_t count_of(const voyage::DecodeSummary& s, const std::string& address) {
   for (const auto& [a, n] : s.sentence_types)
     if (a == address) return n;
   return 0;
 }
 
-std::set<std::string> addresses(const guidance::voyage::DecodeSummary& s) {
+std::set<std::string> addresses(const voyage::DecodeSummary& s) {
   std::set<std::string> out;
   for (const auto& [a, n] : s.sentence_types) out.insert(a);
   return out;
@@ -80,7 +80,7 @@ TEST_CASE("Hakefjord (VDRplayer): zero rejects; sentence types, AIS, MMSIs and t
   for (std::uint32_t m : {219010183u, 259196000u, 636015736u, 219000446u}) CHECK(s.mmsis.count(m) == 1);
 
   // Time span: 2015-07-20 09:22:11 to 09:44:08 UTC (from RMC; no other stamps in the file).
-  CHECK(s.time_source == guidance::voyage::TimeSource::sentences);
+  CHECK(s.time_source == voyage::TimeSource::sentences);
   CHECK(s.first_time == "2015-07-20T09:22:11Z");
   CHECK(s.last_time == "2015-07-20T09:44:08Z");
   CHECK(s.first_log_time.empty());
@@ -118,7 +118,7 @@ TEST_CASE("openrvdas s330 (Seapath): zero rejects; INS sentences, PSXN skipped, 
   // logger stamp last as it once did; the logger's stamps have their own span (first line to
   // last line, the PSXN skips included).
   for (const auto& r : d.records) CHECK(r.contains("log_time"));
-  CHECK(s.time_source == guidance::voyage::TimeSource::sentences);
+  CHECK(s.time_source == voyage::TimeSource::sentences);
   CHECK(s.first_time == "2014-08-01T00:00:00.16Z");
   CHECK(s.last_time == "2014-08-01T00:10:24.17Z");
   CHECK(s.first_log_time == "2014-08-01T00:00:00.285000Z");
@@ -142,7 +142,7 @@ TEST_CASE("openrvdas gyr1 (gyro): zero rejects; HEHDT only, 216.45-220.07 deg, 0
   CHECK(count_of(s, "HEHDT") == 5000);
   CHECK(s.nmea_records == 5000);
   // No time in the sentences (HDT only): the span is the logger's, and says so.
-  CHECK(s.time_source == guidance::voyage::TimeSource::logger);
+  CHECK(s.time_source == voyage::TimeSource::logger);
   CHECK(s.first_time == "2014-08-01T00:00:00.183000Z");
   CHECK(s.last_time == "2014-08-01T00:16:40.076000Z");
   CHECK(s.first_log_time == s.first_time);

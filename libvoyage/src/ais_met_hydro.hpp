@@ -4,14 +4,14 @@
 
 #include <cstddef>
 
-#include "guidance/voyage/ais_bits.hpp"
-#include "guidance/voyage/field_sink.hpp"
+#include "voyage/ais_bits.hpp"
+#include "voyage/field_sink.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 // Emits the application fields of a met/hydro payload starting at bit `start` (just after the
 // DAC and FID), with gpsd's names and scaled units; "not available" and reserved codes are null.
 // Returns false and emits nothing when `fid` is not 11 or 31 or the payload is too short for it.
 bool emit_met_hydro(const AisBits& bits, std::size_t start, int fid, FieldSink& sink);
 
-}  // namespace guidance::voyage
+}  // namespace voyage

@@ -1,11 +1,11 @@
 // JSON-lines output of `voyage decode` (see json_lines_writer.hpp).
-#include "guidance/voyage/json_lines_writer.hpp"
+#include "voyage/json_lines_writer.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstring>
 
-namespace guidance::voyage {
+namespace voyage {
 
 void append_json_string(std::string& out, std::string_view s) {
   static constexpr char hex[] = "0123456789abcdef";
@@ -236,4 +236,4 @@ void JsonLinesWriter::text_list(std::string_view k, std::span<const std::string_
   records_ += ']';
 }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace guidance::voyage {
+namespace voyage {
 
 namespace {
 
@@ -171,4 +171,4 @@ bool emit_met_hydro(const AisBits& bits, std::size_t start, int fid, FieldSink& 
   return true;
 }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

@@ -1,7 +1,7 @@
 // AIS message-content decoders, types 1-27 (ITU-R M.1371-5), with gpsd's AIVDM JSON names and
 // scaled units. Bit offsets are those of M.1371-5 annex 8 (as also tabulated on gpsd's "AIVDM/AIVDO
 // protocol decoding" page). Every decoder first validates the length (check_length), then emits.
-#include "guidance/voyage/ais_message.hpp"
+#include "voyage/ais_message.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -10,7 +10,7 @@
 
 #include "ais_met_hydro.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 namespace {
 
@@ -743,4 +743,4 @@ std::optional<AisStaticData> static_data(const AisBits& bits) {
   return static_of(bits, type);
 }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

@@ -1,11 +1,11 @@
 // NMEA 0183 framing (see nmea_frame.hpp).
-#include "guidance/voyage/nmea_frame.hpp"
+#include "voyage/nmea_frame.hpp"
 
 #include <charconv>
 #include <initializer_list>
 #include <string>
 
-namespace guidance::voyage {
+namespace voyage {
 
 namespace {
 
@@ -298,4 +298,4 @@ Reject frame_sentence(const LinePiece& piece, const FrameOptions& options, Sente
   return Reject::none;
 }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

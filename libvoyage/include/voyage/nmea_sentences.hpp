@@ -65,10 +65,10 @@
 #include <string>
 #include <string_view>
 
-#include "guidance/voyage/field_sink.hpp"
-#include "guidance/voyage/reject.hpp"
+#include "voyage/field_sink.hpp"
+#include "voyage/reject.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 struct NmeaDecodeOptions {
   // Also check the fixed label letters (VTG 'T'/'M'/'N'/'K', GGA 'M', MTW 'C', ...) and reject
@@ -93,4 +93,4 @@ Reject decode_nmea_sentence(std::string_view formatter, std::span<const std::str
 // True when decode_nmea_sentence knows this formatter (3 letters, e.g. "GGA").
 bool is_known_formatter(std::string_view formatter);
 
-}  // namespace guidance::voyage
+}  // namespace voyage

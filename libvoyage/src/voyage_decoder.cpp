@@ -1,13 +1,13 @@
 // The decoding pipeline (see voyage_decoder.hpp).
-#include "guidance/voyage/voyage_decoder.hpp"
+#include "voyage/voyage_decoder.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <ctime>
 
-#include "guidance/voyage/ais_bits.hpp"
+#include "voyage/ais_bits.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 namespace {
 
@@ -573,4 +573,4 @@ void VoyageDecoder::feed(std::string_view line) { impl_->feed(line); }
 
 void VoyageDecoder::finish() { impl_->expire(true); }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

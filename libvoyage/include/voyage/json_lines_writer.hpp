@@ -12,9 +12,9 @@
 #include <string>
 #include <string_view>
 
-#include "guidance/voyage/voyage_decoder.hpp"
+#include "voyage/voyage_decoder.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 struct JsonLinesOptions {
   std::string file;            // input name written as "file" in every object (empty: not written)
@@ -58,4 +58,4 @@ void append_json_string(std::string& out, std::string_view s);
 // NaN and infinities as the strings "NaN", "Infinity", "-Infinity".
 void append_json_number(std::string& out, double v, int decimals);
 
-}  // namespace guidance::voyage
+}  // namespace voyage

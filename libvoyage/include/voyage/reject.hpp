@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace guidance::voyage {
+namespace voyage {
 
 enum class Reject : std::uint8_t {
   none = 0,
@@ -92,4 +92,4 @@ constexpr std::string_view to_string(Reject r) {
   return "unknown";
 }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

@@ -1,9 +1,9 @@
 // AisBits: six-bit de-armouring and big-endian bit-field reads (ITU-R M.1371, IEC 61162-1 VDM).
-#include "guidance/voyage/ais_bits.hpp"
+#include "voyage/ais_bits.hpp"
 
 #include <algorithm>
 
-namespace guidance::voyage {
+namespace voyage {
 
 namespace {
 // dearmour() as a table: -1 for characters outside the armouring set.
@@ -69,4 +69,4 @@ std::string AisBits::hex(std::size_t start, std::size_t len) const {
   return out;
 }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

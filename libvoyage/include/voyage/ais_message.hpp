@@ -7,11 +7,11 @@
 #include <optional>
 #include <string>
 
-#include "guidance/voyage/ais_bits.hpp"
-#include "guidance/voyage/field_sink.hpp"
-#include "guidance/voyage/reject.hpp"
+#include "voyage/ais_bits.hpp"
+#include "voyage/field_sink.hpp"
+#include "voyage/reject.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 struct AisDecodeOptions {
   // strict: reject payloads longer than the type's defined length (extra bits) with
@@ -91,4 +91,4 @@ struct AisStaticData {
 // Decodes types 5, 19 and 24; empty for any other type or a payload too short for it.
 std::optional<AisStaticData> static_data(const AisBits& bits);
 
-}  // namespace guidance::voyage
+}  // namespace voyage

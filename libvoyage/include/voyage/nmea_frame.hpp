@@ -10,9 +10,9 @@
 #include <string>
 #include <string_view>
 
-#include "guidance/voyage/reject.hpp"
+#include "voyage/reject.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 inline constexpr std::size_t kMaxFields = 128;  // data fields per sentence; more is rejected (too_long)
 
@@ -82,4 +82,4 @@ bool is_encapsulation(std::string_view formatter);
 // Removes leading and trailing blanks, CR and LF.
 std::string_view trim(std::string_view s);
 
-}  // namespace guidance::voyage
+}  // namespace voyage

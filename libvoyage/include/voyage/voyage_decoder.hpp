@@ -21,13 +21,13 @@
 #include <utility>
 #include <vector>
 
-#include "guidance/voyage/ais_message.hpp"
-#include "guidance/voyage/field_sink.hpp"
-#include "guidance/voyage/nmea_frame.hpp"
-#include "guidance/voyage/nmea_sentences.hpp"
-#include "guidance/voyage/reject.hpp"
+#include "voyage/ais_message.hpp"
+#include "voyage/field_sink.hpp"
+#include "voyage/nmea_frame.hpp"
+#include "voyage/nmea_sentences.hpp"
+#include "voyage/reject.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 struct DecoderOptions {
   bool strict = false;                      // missing checksum, '$AIVDM', extra AIS bits, odd labels: rejects
@@ -166,4 +166,4 @@ private:
   DecodeSummary summary_;
 };
 
-}  // namespace guidance::voyage
+}  // namespace voyage

@@ -8,9 +8,9 @@
 #include <string>
 #include <string_view>
 
-#include "guidance/voyage/reject.hpp"
+#include "voyage/reject.hpp"
 
-namespace guidance::voyage {
+namespace voyage {
 
 class AisBits {
 public:
@@ -74,4 +74,4 @@ constexpr char sixbit_char(unsigned v) {
   return v < 32 ? static_cast<char>(v + 64) : static_cast<char>(v);
 }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

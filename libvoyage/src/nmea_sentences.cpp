@@ -4,7 +4,7 @@
 // Every decoder parses and range-checks its fields while staging the output in a fixed buffer;
 // only when the whole sentence is valid is the buffer replayed into the sink, so a reject emits
 // nothing and no allocation happens on the success path.
-#include "guidance/voyage/nmea_sentences.hpp"
+#include "voyage/nmea_sentences.hpp"
 
 #include <algorithm>
 #include <array>
@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <limits>
 
-namespace guidance::voyage {
+namespace voyage {
 
 namespace {
 
@@ -1208,4 +1208,4 @@ Reject decode_nmea_sentence(std::string_view formatter, std::span<const std::str
 
 bool is_known_formatter(std::string_view formatter) { return find(formatter) != nullptr; }
 
-}  // namespace guidance::voyage
+}  // namespace voyage

@@ -6,7 +6,7 @@
 #include <span>
 #include <string_view>
 
-namespace guidance::voyage {
+namespace voyage {
 
 class FieldSink {
 public:
@@ -39,4 +39,4 @@ public:
 };
 using CountingSink = FieldCounter<>;
 
-}  // namespace guidance::voyage
+}  // namespace voyage

@@ -1,0 +1,21 @@
+# Voyage data (seed 002): NMEA 0183 framing and sentences, AIS reassembly and messages. Its own
+# library (namespace voyage) with no dependency beyond the standard library, so the fuzz build
+# (clang, libFuzzer) compiles just these files and the guidance library knows nothing of it.
+add_library(guidance_voyage
+  src/nmea_frame.cpp
+  src/nmea_sentences.cpp
+  src/ais_bits.cpp
+  src/ais_message.cpp
+  src/ais_met_hydro.cpp
+  src/voyage_decoder.cpp
+  src/json_lines_writer.cpp)
+add_library(guidance::voyage ALIAS guidance_voyage)
+target_include_directories(guidance_voyage PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(guidance_voyage PUBLIC cxx_std_20)
+target_compile_options(guidance_voyage PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(guidance_voyage PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME voyage)
+install(TARGETS guidance_voyage EXPORT guidanceTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/voyage DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
