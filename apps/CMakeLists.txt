@@ -1,5 +1,6 @@
 # Command-line programs: thin shells over the library.
-add_library(guidance_apps_common STATIC output_files.cpp gnuplot.cpp cli_options.cpp)
+add_library(guidance_apps_common STATIC output_files.cpp gnuplot.cpp cli_options.cpp yaml_block.cpp input_files.cpp)
+target_link_libraries(guidance_apps_common PRIVATE yaml-cpp)
 target_link_libraries(guidance_apps_common PUBLIC CLI11::CLI11)
 target_link_libraries(guidance_apps_common PUBLIC guidance::guidance)
 target_include_directories(guidance_apps_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -24,8 +25,8 @@ add_executable(landscape-los landscape_los_main.cpp)
 target_link_libraries(landscape-los PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)
 install(TARGETS landscape-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(voyage voyage_main.cpp)
-target_link_libraries(voyage PRIVATE guidance_apps_common guidance::voyage CLI11::CLI11)
+add_executable(voyage voyage_main.cpp voyage_analyse.cpp)
+target_link_libraries(voyage PRIVATE guidance_apps_common guidance::voyage guidance::voyage_analysis yaml-cpp CLI11::CLI11)
 target_compile_options(voyage PRIVATE -Wall -Wextra)
 install(TARGETS voyage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

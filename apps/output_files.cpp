@@ -262,4 +262,20 @@ void finish_standard_output() {
   }
 }
 
+void check_out_dir(const std::string& out_dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(out_dir, ec) && !std::filesystem::is_directory(out_dir, ec))
+    throw OutputError("--out '" + out_dir + "' exists and is not a directory");
+}
+
+void commit_outputs(const std::string& out_dir, std::vector<std::pair<std::string, std::string>> files,
+                    bool with_replay_dir) {
+  namespace fs = std::filesystem;
+  make_output_directory(out_dir);
+  if (with_replay_dir) make_output_directory((fs::path(out_dir) / "replay").string());
+  OutputSet out;
+  for (auto& [name, text] : files) out.add((fs::path(out_dir) / name).string(), std::move(text));
+  out.commit();
+}
+
 }  // namespace guidance::apps

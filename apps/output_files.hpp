@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace guidance::apps {
@@ -87,6 +88,13 @@ class OutputSet {
 
 // One file, whole: OutputSet of one.
 void write_file_atomically(const std::string& path, std::string_view content);
+
+// Refuses (OutputError) an --out that exists and is not a directory; creates nothing.
+void check_out_dir(const std::string& out_dir);
+// Creates out_dir (and out_dir/replay when `with_replay_dir`) and writes every (name relative to
+// out_dir, content) into it, all staged first and then all renamed: whole or absent.
+void commit_outputs(const std::string& out_dir, std::vector<std::pair<std::string, std::string>> files,
+                    bool with_replay_dir);
 
 // Standard output, checked: throws OutputError("standard output: reason") when a write fails.
 void write_stdout(std::string_view text);

@@ -19,11 +19,15 @@
 #include "guidance/version.hpp"
 #include "voyage/json_lines_writer.hpp"
 #include "voyage/voyage_decoder.hpp"
+#include "input_files.hpp"
 #include "output_files.hpp"
 #include "run_guarded.hpp"
+#include "voyage_analyse.hpp"
 
 using namespace guidance;
 using namespace voyage;
+using guidance::apps::check_readable;
+using guidance::apps::read_all;
 
 namespace {
 
@@ -33,40 +37,6 @@ struct DecodeFlags {
   bool strict = false, quiet = false;
   std::uint64_t timeout_lines = 50;
 };
-
-void check_readable(const std::string& path);
-
-// Whole file (or stdin for "-") in memory: one read, then lines are views into it.
-std::string read_all(const std::string& path) {
-  check_readable(path);
-  std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError("cannot read input file '" + path + "': " + std::strerror(errno));
-  std::string data;
-  // A regular file is read in one go into a buffer of its size (growing a string by appends
-  // copied a 55 MB log twice and cost a third of a decode); pipes are read in chunks.
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    const long size = std::ftell(f);
-    std::rewind(f);
-    if (size > 0) data.reserve(static_cast<std::size_t>(size) + 1);
-  }
-  char buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  const bool failed = std::ferror(f);
-  if (f != stdin) std::fclose(f);
-  if (failed) throw InputError("error while reading '" + path + "'");
-  return data;
-}
-
-// An input that cannot be decoded is refused before any output is created: a directory, a
-// missing or unreadable file.
-void check_readable(const std::string& path) {
-  if (path == "-") return;
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw InputError("cannot read input file '" + path + "': " + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw InputError("cannot read input file '" + path + "': it is a directory");
-  if (::access(path.c_str(), R_OK) != 0) throw InputError("cannot read input file '" + path + "': " + std::strerror(errno));
-}
 
 // Ctrl-C stops the decode at a line boundary: the files end with the last complete record.
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -349,7 +319,10 @@ int main(int argc, char** argv) {
   bench->add_option("files", b.files, "input logs")->required();
   bench->add_option("--repeat", b.repeat, "passes per measurement")->check(CLI::Range(1, 1000))->capture_default_str();
   bench->add_option("--json", b.json, "write the JSON here instead of standard output");
+  apps::AnalyseFlags an;
+  CLI::App* analyse = apps::add_analyse_command(app, an);
   CLI11_PARSE(app, argc, argv);
+  if (*analyse) return apps::run_guarded("voyage", [&] { return apps::run_analyse(an); });
   if (*bench) return apps::run_guarded("voyage", [&] { return run_bench(b); });
   return apps::run_guarded("voyage", [&] { return run_decode(f); });
 }

@@ -19,3 +19,22 @@ set_target_properties(guidance_voyage PROPERTIES POSITION_INDEPENDENT_CODE ON EX
 install(TARGETS guidance_voyage EXPORT guidanceTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/voyage DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+
+# Voyage analysis (seed 002): observations on one clock, tracks in a local tangent plane
+# (GeographicLib, Debian libgeographiclib-dev: geodesy not written by hand), encounters with the
+# avoidance manoeuvre in each, NDCPA/NTCPA statistics and the outputs of `voyage analyse`. Apart
+# from the decoders, so that the fuzz build still compiles those alone.
+find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
+find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
+add_library(guidance_voyage_analysis STATIC
+  src/analysis/observations.cpp
+  src/analysis/tracks.cpp
+  src/analysis/encounters.cpp
+  src/analysis/analysis_outputs.cpp)
+add_library(guidance::voyage_analysis ALIAS guidance_voyage_analysis)
+target_include_directories(guidance_voyage_analysis PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(guidance_voyage_analysis
+  PUBLIC guidance::voyage guidance::colav nlohmann_json::nlohmann_json
+  PRIVATE ${GEOGRAPHICLIB_LIBRARY})
+target_compile_options(guidance_voyage_analysis PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(guidance_voyage_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME voyage_analysis)

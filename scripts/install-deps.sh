@@ -14,6 +14,7 @@ packages=(
   catch2                 # Catch2 v2 (catch2/catch.hpp)
   libyaml-cpp-dev        # yaml-cpp 0.7
   nlohmann-json3-dev     # nlohmann-json 3.11
+  libgeographiclib-dev   # GeographicLib 2.1: WGS84 to a local tangent plane for voyage tracks
   gnuplot-nox            # plots from committed scripts
   libomp-dev             # OpenMP runtime for clang builds (GCC brings libgomp)
   clang                  # the fuzz build (libFuzzer is clang's)

@@ -102,7 +102,9 @@ add_test(NAME colav.replay-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/r
 # absent on a user's machine (the corpus tests then WARN and return).
 file(GLOB VOYAGE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voyage/*.cpp)
 add_executable(voyage_tests $<TARGET_OBJECTS:guidance_catch_main> ${VOYAGE_TEST_SOURCES})
-target_link_libraries(voyage_tests PRIVATE guidance::voyage Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_link_libraries(voyage_tests PRIVATE guidance::voyage guidance::voyage_analysis ${GEOGRAPHICLIB_LIBRARY} Catch2::Catch2
+  nlohmann_json::nlohmann_json)
+target_include_directories(voyage_tests PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_compile_definitions(voyage_tests PRIVATE GUIDANCE_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
 target_precompile_headers(voyage_tests PRIVATE <catch2/catch.hpp>)
 foreach(t IN LISTS VOYAGE_TEST_SOURCES)

@@ -1,0 +1,150 @@
+#include "voyage_analyse.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+
+#include "guidance/config.hpp"
+#include "guidance/version.hpp"
+#include "input_files.hpp"
+#include "output_files.hpp"
+#include "voyage/analysis/analysis_outputs.hpp"
+#include "voyage/voyage_decoder.hpp"
+#include "yaml_block.hpp"
+
+namespace guidance::apps {
+namespace {
+
+namespace va = voyage::analysis;
+
+// The `analysis:` keys, each bound to its option and its allowed range (all must be > 0).
+struct Key {
+  double* target;
+  const char* unit;
+};
+
+void apply_config(const std::string& path, va::TrackOptions& to, va::EncounterOptions& eo) {
+  const std::string text = read_config_text(path);
+  const std::optional<YAML::Node> block = yaml_config_block(text, "analysis", path);
+  if (!block) return;
+  const std::map<std::string, Key> keys = {
+      {"step_s", {&to.step_s, "s"}},
+      {"max_gap_s", {&to.max_gap_s, "s"}},
+      {"own_max_gap_s", {&to.own_max_gap_s, "s"}},
+      {"max_speed_mps", {&to.max_speed_mps, "m/s"}},
+      {"max_range_m", {&eo.max_range_m, "m"}},
+      {"min_duration_s", {&eo.min_duration_s, "s"}},
+      {"start_rate_degps", {&eo.start_rate_degps, "deg/s"}},
+      {"start_hold_s", {&eo.start_hold_s, "s"}},
+      {"min_change_deg", {&eo.min_change_deg, "deg"}},
+      {"end_tolerance_deg", {&eo.end_tolerance_deg, "deg"}},
+      {"end_hold_s", {&eo.end_hold_s, "s"}},
+      {"heading_smoothing_s", {&eo.heading_smoothing_s, "s"}},
+      {"risk_dcpa_m", {&eo.risk_dcpa_m, "m"}},
+  };
+  std::set<std::string> allowed;
+  for (const auto& [k, v] : keys) allowed.insert(k);
+  for (const auto& kv : *block) {
+    const std::string k = kv.first.as<std::string>();
+    require_known_key(allowed, k, "analysis." + k, kv.second, path);
+    const double v = yaml_number(kv.second, "analysis." + k, path);
+    if (!(v > 0.0)) throw ConfigError("analysis." + k, yaml_shown(kv.second), std::string("must be > 0 [") + keys.at(k).unit + "]", path);
+    *keys.at(k).target = v;
+  }
+}
+
+}  // namespace
+
+CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
+  CLI::App* a = app.add_subcommand("analyse",
+      "From voyage logs to avoidance behaviour (seed 002): the own ship's and every AIS target's track on a\n"
+      "common 1 s clock, encounters within 2 NM, the own ship's avoidance start and end in each, NDCPA/NTCPA\n"
+      "statistics per encounter type and the ship domain per sector.\n"
+      "Writes into --out: encounters.csv, encounter_series.csv, statistics.json, report.md, tracks.geojson,\n"
+      "encounters.geojson (all or none). Thresholds in --config's `analysis:` block (see README).\n"
+      "Example: voyage analyse ../shared/corpus/voyages/vdrplayer_Hakefjord.txt --own-length-m 12 --out hakefjord");
+  a->add_option("logs", f.logs, "input logs of one voyage, in time order ('-' for standard input)")->required();
+  a->add_option("--own-mmsi", f.own_mmsi, "the own ship's MMSI (default: the VDO sender)")->check(CLI::Range(1u, 999999999u));
+  a->add_option("--own-length-m", f.own_length_m, "the own ship's length L [m] (default: its AIS static data)")
+      ->check(CLI::Range(1.0, 500.0));
+  a->add_option("--config", f.config, "YAML with an `analysis:` block of thresholds");
+  a->add_option("--out", f.out_dir, "output directory (created; files are written whole or not at all)")->required();
+  a->add_flag("--quiet", f.quiet, "no summary on stderr (errors and warnings are still printed)");
+  return a;
+}
+
+int run_analyse(const AnalyseFlags& f) {
+  va::TrackOptions to;
+  va::EncounterOptions eo;
+  if (!f.config.empty()) apply_config(f.config, to, eo);
+  if (f.own_length_m) eo.own_length_m = *f.own_length_m;
+  for (const std::string& l : f.logs) check_readable(l);
+  check_out_dir(f.out_dir);
+
+  va::ObservationCollector collector;
+  for (const std::string& l : f.logs) {
+    const std::string data = read_all(l);
+    collector.begin_file();
+    voyage::VoyageDecoder decoder(collector);
+    std::size_t pos = 0;
+    while (pos < data.size()) {
+      std::size_t nl = data.find('\n', pos);
+      if (nl == std::string::npos) nl = data.size();
+      decoder.feed(std::string_view(data).substr(pos, nl - pos));
+      pos = nl + 1;
+    }
+    decoder.finish();
+  }
+  const va::Observations obs = collector.take();
+  const va::Tracks tracks = va::build_tracks(obs, f.own_mmsi, to);
+
+  va::AnalysisRun run;
+  run.logs = f.logs;
+  run.version = kVersion;
+  run.track_options = to;
+  run.encounter_options = eo;
+  if (f.own_mmsi) run.own_source = "--own-mmsi " + std::to_string(*f.own_mmsi);
+  else if (obs.vdo_mmsi) run.own_source = "the VDO sender, MMSI " + std::to_string(*obs.vdo_mmsi);
+  else run.own_source = "the GPS fixes (no VDO in the log)";
+
+  va::EncounterResult enc;
+  std::vector<std::string> warnings;
+  if (!tracks.frame || tracks.own.segments.empty()) {
+    warnings.push_back("the log has no own-ship position (no GPS fix and no VDO report): no encounter can be found");
+    enc.counts.targets = tracks.targets.size();
+  } else {
+    try {
+      enc = va::find_encounters(tracks, eo, to.step_s);
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      if (what.find("own_length_m") != std::string::npos)
+        throw ConfigError("--own-length-m", "none", "needed: the own ship has no AIS static length (" + what + ")");
+      throw ConfigError("analysis", "", what, f.config.empty() ? "defaults" : f.config);
+    }
+  }
+  for (const std::string& w : warnings) enc.notes.push_back(w);
+
+  std::vector<std::pair<std::string, std::string>> files;
+  files.emplace_back("encounters.csv", va::encounters_csv(enc));
+  files.emplace_back("encounter_series.csv", va::encounter_series_csv(enc));
+  files.emplace_back("statistics.json", va::statistics_json(run, obs, tracks, enc).dump(2) + "\n");
+  files.emplace_back("report.md", va::report_markdown(run, obs, tracks, enc, {}));
+  files.emplace_back("tracks.geojson", va::tracks_geojson(tracks));
+  files.emplace_back("encounters.geojson", va::encounters_geojson(tracks, enc));
+  commit_outputs(f.out_dir, std::move(files), false);
+
+  for (const std::string& w : warnings) std::cerr << "voyage: warning: " << w << "\n";
+  if (!f.quiet) {
+    std::size_t avoided = 0;
+    for (const auto& e : enc.encounters) avoided += e.avoided;
+    std::cerr << "voyage analyse: " << obs.counts.records << " records, " << tracks.targets.size() << " targets, "
+              << enc.encounters.size() << " encounters (" << avoided << " with an avoidance turn); wrote " << f.out_dir << "\n";
+  }
+  return 0;
+}
+
+}  // namespace guidance::apps

@@ -1,0 +1,30 @@
+// `voyage analyse`: voyage logs -> tracks -> encounters -> avoidance statistics (seed 002), written
+// whole into --out DIR or not at all.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace guidance::apps {
+
+struct AnalyseFlags {
+  std::vector<std::string> logs;          // input logs of one voyage, read in order onto one clock
+  std::optional<std::uint32_t> own_mmsi;  // the own ship; default: the VDO sender
+  std::optional<double> own_length_m;     // L_own; default: the own ship's AIS static length
+  std::string config;                     // YAML with an `analysis:` block (thresholds); empty = defaults
+  std::string out_dir;                    // output directory
+  bool quiet = false;                     // no summary on stderr
+};
+
+// Registers `analyse` on app; returns the subcommand (test `*sub` after parsing).
+CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f);
+
+// The subcommand's body: returns the exit code, throws the library's errors (ConfigError -> 2,
+// InputError -> 3, OutputError -> 4 through run_guarded).
+int run_analyse(const AnalyseFlags& f);
+
+}  // namespace guidance::apps

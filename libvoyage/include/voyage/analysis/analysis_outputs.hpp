@@ -1,0 +1,54 @@
+// What `voyage analyse` writes, as text: the encounters table, the per-tick series, the statistics,
+// GeoJSON of the tracks and of the closest approaches, and the markdown report. Pure functions of
+// the analysis results; the program only commits them to files.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "voyage/analysis/encounters.hpp"
+#include "voyage/analysis/observations.hpp"
+#include "voyage/analysis/tracks.hpp"
+
+namespace voyage::analysis {
+
+// One row per encounter: target_mmsi, encounter (class at the start), avoided, start_utc, end_utc
+// (ISO 8601), start_/end_ range_m, relative_bearing_deg, tcpa_s, dcpa_m, ndcpa, ntcpa,
+// closest_approach_m, closest_approach_utc. Avoided: the avoidance's start and end; not avoided:
+// the first and last tick in range. NaN is written as NaN.
+std::string encounters_csv(const EncounterResult& r);
+
+// One row per tick of every encounter: encounter (1-based index into encounters.csv), target_mmsi,
+// t_utc, t_s (seconds from the encounter's first tick), range_m, relative_bearing_deg, tcpa_s,
+// dcpa_m, ndcpa, ntcpa, class.
+std::string encounter_series_csv(const EncounterResult& r);
+
+// The tracks as GeoJSON: one LineString feature per segment with mmsi, own, name, start_utc,
+// end_utc, samples; [lon, lat] in WGS84 (RFC 7946). Empty FeatureCollection without a frame.
+std::string tracks_geojson(const Tracks& t);
+
+// One Point per encounter at the target's position at the closest approach, with the encounter's
+// figures as properties (NaN as the string "NaN": JSON has no literal for it).
+std::string encounters_geojson(const Tracks& t, const EncounterResult& r);
+
+struct AnalysisRun {
+  std::vector<std::string> logs;       // input files, as named
+  std::string version;                 // the toolkit's version
+  std::string own_source;              // how the own ship was chosen ("VDO sender 265599690", "--own-mmsi ...")
+  TrackOptions track_options;
+  EncounterOptions encounter_options;
+};
+
+// statistics.json: the run (logs, version, options), the observation and track counts, the
+// encounter counts, statistics per type, the domain per sector, notes.
+nlohmann::json statistics_json(const AnalysisRun& run, const Observations& obs, const Tracks& t, const EncounterResult& r);
+
+// report.md: what was read and dropped, the encounters table, Tables 4.1-4.3 in seed 002's form
+// (mean, median, std after |z| >= 2 outliers), the domain per sector beside Fujii & Tanaka and
+// Goodwin, and the notes. `plots` lists PNG file names written beside it (may be empty).
+std::string report_markdown(const AnalysisRun& run, const Observations& obs, const Tracks& t, const EncounterResult& r,
+                            const std::vector<std::string>& plots);
+
+}  // namespace voyage::analysis

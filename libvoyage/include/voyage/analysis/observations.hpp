@@ -1,0 +1,144 @@
+// From decoded records to timed observations: the own ship's fixes, heading, rate of turn, rudder
+// and speed through the water, and every AIS position and static report, each on one UTC clock.
+//
+// Time base (the rules, in order; each record gets one time, or is dropped and counted):
+//  1. A tag block `c:` (UNIX seconds) on the record's sentence is its time.
+//  2. Otherwise a logger's ISO stamp in front of the sentence is its time.
+//  3. Otherwise the stream clock: ZDA and valid RMC carry a date and a time and set it; GGA and GLL
+//     carry only a time of day, placed on the clock's date, the day after when it is more than 12 h
+//     before the clock's time of day (midnight roll-over), the day before when more than 12 h after.
+//     Records without a time of their own (HDT, HDG, ROT, RSA, VHW, VBW, VTG, AIS) take the clock.
+//  4. An AIS position report's UTC second (`second`, 0-59) places it in the minute: the latest time
+//     at or before the clock + clock_lead_s whose second is `second` (a report is received after it
+//     is made). 60-63 (not available, manual, dead reckoning, inoperative) keep the clock.
+//  5. The clock is monotone: a time up to max_backward_s before it is the record's time but does not
+//     move the clock back (two GPS sources a second apart); a time further back is a clock jump: it is
+//     counted (time_backwards) and the clock restarts from it. Before the first time is known, records
+//     that need the clock are dropped and counted (no_time).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "voyage/voyage_decoder.hpp"
+
+namespace voyage::analysis {
+
+// Seconds since 1970-01-01T00:00:00Z (UTC, leap seconds not counted, as POSIX time).
+using UtcSeconds = double;
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// "2015-07-20T09:22:11Z" (fractions kept to the millisecond when present: "...11.250Z").
+std::string iso_utc(UtcSeconds t);
+// Parses "YYYY-MM-DDTHH:MM:SS[.fff]Z" (also without Z, or with a space for T); nullopt otherwise.
+std::optional<UtcSeconds> parse_iso_utc(std::string_view text);
+
+struct OwnFix {
+  UtcSeconds t = 0.0;
+  double lat_deg = 0.0, lon_deg = 0.0;
+  double sog_mps = kNaN;  // speed over ground when the sentence has it (RMC), else NaN
+  double cog_rad = kNaN;  // course over ground, true, [0, 2pi), when the sentence has it (RMC)
+  std::string source;     // talker + formatter, "GPRMC", "INGGA"
+  std::uint64_t line = 0; // 1-based input line (of the first log file the record came from)
+};
+
+struct HeadingObs {
+  UtcSeconds t = 0.0;
+  double heading_rad = 0.0;  // true heading, [0, 2pi): HDT, HDG with its variation, VHW true
+  std::string source;
+};
+
+struct RateObs {
+  UtcSeconds t = 0.0;
+  double rot_radps = 0.0;  // rate of turn, + = to starboard (ROT)
+};
+
+struct RudderObs {
+  UtcSeconds t = 0.0;
+  double rudder_rad = 0.0;  // RSA starboard (or single) rudder, + = to starboard
+};
+
+struct SpeedObs {
+  UtcSeconds t = 0.0;
+  double stw_mps = 0.0;  // speed through the water (VHW, VBW longitudinal)
+};
+
+struct AisPosition {
+  UtcSeconds t = 0.0;
+  std::uint32_t mmsi = 0;
+  int type = 0;              // 1, 2, 3, 18, 19, 27
+  bool own_ship = false;     // VDO: the own ship's transponder
+  double lat_deg = 0.0, lon_deg = 0.0;
+  double sog_mps = kNaN;     // NaN when not available
+  double cog_rad = kNaN;     // true, [0, 2pi); NaN when not available
+  double heading_rad = kNaN; // true heading; NaN when not available (511)
+  std::uint64_t line = 0;
+};
+
+struct AisStatic {
+  std::uint32_t mmsi = 0;
+  double length_m = kNaN;  // to_bow + to_stern (types 5, 19, 24 B); NaN when not given
+  double beam_m = kNaN;    // to_port + to_starboard
+  int ship_type = 0;       // 0 = not available
+  std::string name;        // type 5, 19, 24 A; empty when not given
+};
+
+struct ObservationOptions {
+  double max_backward_s = 5.0;  // a time this far before the clock is not a clock jump (rule 5) [s]
+  double clock_lead_s = 2.0;    // rule 4: how far after the clock an AIS second may still fall [s]
+};
+
+// What happened to the records: every record is used, not relevant (counted by formatter in
+// `unused`), or dropped with a reason. `time_backwards` counts clock jumps, not records.
+struct ObservationCounts {
+  std::uint64_t records = 0;              // records received
+  std::uint64_t used = 0;                 // records that gave an observation
+  std::uint64_t no_time = 0;              // dropped: no time known yet (rule 5)
+  std::uint64_t no_position = 0;          // dropped: a fix or AIS report without a valid position (void RMC, lat 91)
+  std::uint64_t time_backwards = 0;       // clock jumps backwards beyond max_backward_s
+  std::map<std::string, std::uint64_t> unused;  // formatter ("MTW", "AIS type 4") -> records not needed here
+};
+
+struct Observations {
+  std::vector<OwnFix> fixes;          // in input order
+  std::vector<HeadingObs> headings;
+  std::vector<RateObs> rates;
+  std::vector<RudderObs> rudders;
+  std::vector<SpeedObs> speeds;
+  std::vector<AisPosition> ais;       // VDM and VDO position reports
+  std::map<std::uint32_t, AisStatic> statics;  // merged per MMSI (type 24 A and B, 5, 19)
+  std::optional<std::uint32_t> vdo_mmsi;       // the own ship's MMSI (the VDO sender), if any
+  ObservationCounts counts;
+};
+
+// A RecordSink that turns the decoder's records into Observations. Feed several files through one
+// collector (one decoder per file, begin_file() between them) to merge them on one clock.
+class ObservationCollector : public RecordSink {
+ public:
+  explicit ObservationCollector(ObservationOptions options = {});
+  ~ObservationCollector() override;
+  // A new input file: line numbers restart; the clock carries on (the files are of one voyage).
+  void begin_file();
+  Observations take();  // what was collected; the collector is empty afterwards
+
+  void begin_record(const RecordHeader& header) override;
+  void end_record() override;
+  void cancel_record() override;
+  void integer(std::string_view key, std::int64_t value) override;
+  void real(std::string_view key, double value, int decimals) override;
+  void text(std::string_view key, std::string_view value) override;
+  void boolean(std::string_view key, bool value) override;
+  void null(std::string_view key) override;
+  void text_list(std::string_view key, std::span<const std::string_view> values) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace voyage::analysis

@@ -1,0 +1,321 @@
+#include "voyage/analysis/analysis_outputs.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+namespace voyage::analysis {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// A CSV number: shortest round-trip form, NaN and infinities spelled out.
+std::string num(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// A JSON number, or the string "NaN"/"Infinity" (JSON has no literal for them; never null).
+nlohmann::json jnum(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  return v;
+}
+
+// Fixed decimals for the report's tables.
+std::string fix(double v, int decimals) {
+  if (std::isnan(v)) return "–";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// The figures of an encounter at its start and end moments (see encounters_csv).
+const EncounterPoint& start_of(const Encounter& e) { return e.avoided && e.start ? *e.start : e.series.front(); }
+const EncounterPoint& end_of(const Encounter& e) { return e.avoided && e.end ? *e.end : e.series.back(); }
+
+void point_columns(std::ostringstream& o, const EncounterPoint& p) {
+  o << ',' << num(p.range_m) << ',' << num(p.relative_bearing_rad * kDeg) << ',' << num(p.tcpa_s) << ',' << num(p.dcpa_m)
+    << ',' << num(p.ndcpa) << ',' << num(p.ntcpa);
+}
+
+nlohmann::json point_json(const EncounterPoint& p) {
+  return {{"utc", iso_utc(p.t)},
+          {"range_m", jnum(p.range_m)},
+          {"relative_bearing_deg", jnum(p.relative_bearing_rad * kDeg)},
+          {"tcpa_s", jnum(p.tcpa_s)},
+          {"dcpa_m", jnum(p.dcpa_m)},
+          {"ndcpa", jnum(p.ndcpa)},
+          {"ntcpa", jnum(p.ntcpa)},
+          {"encounter", colav::to_string(p.type)}};
+}
+
+nlohmann::json summary_json(const RobustSummary& s) {
+  return {{"n", s.n}, {"kept", s.kept}, {"mean", jnum(s.mean)}, {"median", jnum(s.median)}, {"std", jnum(s.std)}};
+}
+
+std::string name_of(const Track& t) { return t.statics && !t.statics->name.empty() ? t.statics->name : ""; }
+
+const Track* target_track(const Tracks& t, std::uint32_t mmsi) {
+  for (const Track& x : t.targets)
+    if (x.mmsi == mmsi) return &x;
+  return nullptr;
+}
+
+// The target's sample at time `at`, searching its segments (ticks are exact multiples of the step).
+const TrackSample* target_sample(const Track& tr, UtcSeconds at) {
+  for (const TrackSegment& s : tr.segments)
+    for (const TrackSample& x : s.samples)
+      if (std::abs(x.t - at) < 1e-6) return &x;
+  return nullptr;
+}
+
+}  // namespace
+
+std::string encounters_csv(const EncounterResult& r) {
+  std::ostringstream o;
+  o << "target_mmsi,encounter,avoided,start_utc,end_utc";
+  for (const char* m : {"start", "end"})
+    for (const char* k : {"range_m", "relative_bearing_deg", "tcpa_s", "dcpa_m", "ndcpa", "ntcpa"}) o << ',' << m << '_' << k;
+  o << ",closest_approach_m,closest_approach_utc\n";
+  for (const Encounter& e : r.encounters) {
+    if (e.series.empty()) continue;
+    const EncounterPoint& a = start_of(e);
+    const EncounterPoint& b = end_of(e);
+    o << e.target_mmsi << ',' << colav::to_string(e.type) << ',' << (e.avoided ? "true" : "false") << ',' << iso_utc(a.t) << ','
+      << iso_utc(b.t);
+    point_columns(o, a);
+    point_columns(o, b);
+    o << ',' << num(e.closest_approach_m) << ',' << iso_utc(e.closest_approach_t) << '\n';
+  }
+  return o.str();
+}
+
+std::string encounter_series_csv(const EncounterResult& r) {
+  std::ostringstream o;
+  o << "encounter,target_mmsi,t_utc,t_s,range_m,relative_bearing_deg,tcpa_s,dcpa_m,ndcpa,ntcpa,class\n";
+  for (std::size_t i = 0; i < r.encounters.size(); ++i) {
+    const Encounter& e = r.encounters[i];
+    if (e.series.empty()) continue;
+    const double t0 = e.series.front().t;
+    for (const EncounterPoint& p : e.series) {
+      o << i + 1 << ',' << e.target_mmsi << ',' << iso_utc(p.t) << ',' << num(p.t - t0);
+      point_columns(o, p);
+      o << ',' << colav::to_string(p.type) << '\n';
+    }
+  }
+  return o.str();
+}
+
+std::string tracks_geojson(const Tracks& t) {
+  nlohmann::json features = nlohmann::json::array();
+  if (t.frame) {
+    auto add = [&](const Track& tr) {
+      for (const TrackSegment& s : tr.segments) {
+        if (s.samples.size() < 2) continue;  // a LineString needs two positions
+        nlohmann::json coords = nlohmann::json::array();
+        for (const TrackSample& x : s.samples) {
+          const LocalFrame::LatLon g = t.frame->to_geodetic(x.north_m, x.east_m);
+          coords.push_back({g.lon_deg, g.lat_deg});
+        }
+        features.push_back({{"type", "Feature"},
+                            {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
+                            {"properties",
+                             {{"mmsi", tr.mmsi},
+                              {"own", tr.own},
+                              {"name", name_of(tr)},
+                              {"source", tr.source},
+                              {"start_utc", iso_utc(s.samples.front().t)},
+                              {"end_utc", iso_utc(s.samples.back().t)},
+                              {"samples", s.samples.size()}}}});
+      }
+    };
+    add(t.own);
+    for (const Track& tr : t.targets) add(tr);
+  }
+  return nlohmann::json({{"type", "FeatureCollection"}, {"features", features}}).dump(1) + "\n";
+}
+
+std::string encounters_geojson(const Tracks& t, const EncounterResult& r) {
+  nlohmann::json features = nlohmann::json::array();
+  if (t.frame) {
+    for (std::size_t i = 0; i < r.encounters.size(); ++i) {
+      const Encounter& e = r.encounters[i];
+      const Track* tr = target_track(t, e.target_mmsi);
+      const TrackSample* x = tr ? target_sample(*tr, e.closest_approach_t) : nullptr;
+      if (!x || e.series.empty()) continue;
+      const LocalFrame::LatLon g = t.frame->to_geodetic(x->north_m, x->east_m);
+      features.push_back({{"type", "Feature"},
+                          {"geometry", {{"type", "Point"}, {"coordinates", {g.lon_deg, g.lat_deg}}}},
+                          {"properties",
+                           {{"encounter", i + 1},
+                            {"target_mmsi", e.target_mmsi},
+                            {"name", name_of(*tr)},
+                            {"class", colav::to_string(e.type)},
+                            {"avoided", e.avoided},
+                            {"closest_approach_m", jnum(e.closest_approach_m)},
+                            {"closest_approach_utc", iso_utc(e.closest_approach_t)},
+                            {"start", point_json(start_of(e))},
+                            {"end", point_json(end_of(e))}}}});
+    }
+  }
+  return nlohmann::json({{"type", "FeatureCollection"}, {"features", features}}).dump(1) + "\n";
+}
+
+nlohmann::json statistics_json(const AnalysisRun& run, const Observations& obs, const Tracks& t, const EncounterResult& r) {
+  const TrackOptions& to = run.track_options;
+  const EncounterOptions& eo = run.encounter_options;
+  nlohmann::json unused = nlohmann::json::object();
+  for (const auto& [k, v] : obs.counts.unused) unused[k] = v;
+  nlohmann::json targets = nlohmann::json::array();
+  auto track_json = [](const Track& tr) {
+    std::size_t samples = 0;
+    for (const TrackSegment& s : tr.segments) samples += s.samples.size();
+    return nlohmann::json{{"mmsi", tr.mmsi},
+                          {"source", tr.source},
+                          {"raw", tr.counts.raw},
+                          {"duplicates", tr.counts.duplicates},
+                          {"outliers", tr.counts.outliers},
+                          {"gaps", tr.counts.gaps},
+                          {"segments", tr.segments.size()},
+                          {"samples", samples},
+                          {"length_m", jnum(tr.statics ? tr.statics->length_m : kNaN)}};
+  };
+  for (const Track& tr : t.targets) targets.push_back(track_json(tr));
+  nlohmann::json types = nlohmann::json::array();
+  for (const TypeStatistics& s : statistics_by_type(r))
+    types.push_back({{"encounter", colav::to_string(s.type)},
+                     {"encounters", s.encounters},
+                     {"avoided", s.avoided},
+                     {"start_ndcpa", summary_json(s.start_ndcpa)},
+                     {"start_ntcpa", summary_json(s.start_ntcpa)},
+                     {"end_ndcpa", summary_json(s.end_ndcpa)},
+                     {"end_ntcpa", summary_json(s.end_ntcpa)}});
+  nlohmann::json domain = nlohmann::json::array();
+  for (const DomainSector& d : domain_by_sector(r))
+    domain.push_back({{"region", "R" + std::to_string(d.region)},
+                      {"from_deg", jnum(d.from_rad * kDeg)},
+                      {"to_deg", jnum(d.to_rad * kDeg)},
+                      {"encounters", d.encounters},
+                      {"min_ndcpa", jnum(d.min_ndcpa)},
+                      {"fujii_tanaka_lengths", jnum(d.fujii_tanaka_l)},
+                      {"goodwin_lengths", jnum(d.goodwin_l)}});
+  std::vector<std::string> notes = t.notes;
+  notes.insert(notes.end(), r.notes.begin(), r.notes.end());
+  std::size_t avoided = 0;
+  for (const Encounter& e : r.encounters) avoided += e.avoided;
+  return {{"tool", "voyage analyse"},
+          {"version", run.version},
+          {"logs", run.logs},
+          {"own_ship", {{"chosen", run.own_source}, {"mmsi", t.own.mmsi}, {"length_m", jnum(r.own_length_m)}, {"track", track_json(t.own)}}},
+          {"options",
+           {{"step_s", to.step_s},
+            {"max_gap_s", to.max_gap_s},
+            {"own_max_gap_s", to.own_max_gap_s},
+            {"max_speed_mps", to.max_speed_mps},
+            {"max_range_m", eo.max_range_m},
+            {"min_duration_s", eo.min_duration_s},
+            {"start_rate_degps", eo.start_rate_degps},
+            {"start_hold_s", eo.start_hold_s},
+            {"min_change_deg", eo.min_change_deg},
+            {"end_tolerance_deg", eo.end_tolerance_deg},
+            {"end_hold_s", eo.end_hold_s},
+            {"heading_smoothing_s", eo.heading_smoothing_s},
+            {"risk_dcpa_m", eo.risk_dcpa_m}}},
+          {"observations",
+           {{"records", obs.counts.records},
+            {"used", obs.counts.used},
+            {"no_time", obs.counts.no_time},
+            {"no_position", obs.counts.no_position},
+            {"time_backwards", obs.counts.time_backwards},
+            {"unused", unused},
+            {"fixes", obs.fixes.size()},
+            {"headings", obs.headings.size()},
+            {"rates", obs.rates.size()},
+            {"rudders", obs.rudders.size()},
+            {"speeds", obs.speeds.size()},
+            {"ais_positions", obs.ais.size()},
+            {"ais_statics", obs.statics.size()}}},
+          {"targets", targets},
+          {"encounters",
+           {{"count", r.encounters.size()},
+            {"avoided", avoided},
+            {"targets", r.counts.targets},
+            {"targets_never_in_range", r.counts.targets_never_in_range},
+            {"short_runs", r.counts.short_runs}}},
+          {"statistics_by_type", types},
+          {"domain_by_sector", domain},
+          {"notes", notes}};
+}
+
+std::string report_markdown(const AnalysisRun& run, const Observations& obs, const Tracks& t, const EncounterResult& r,
+                            const std::vector<std::string>& plots) {
+  std::ostringstream o;
+  o << "# Voyage analysis\n\n";
+  o << "`voyage analyse` (guidance " << run.version << ") on";
+  for (const std::string& l : run.logs) o << " `" << l << "`";
+  o << ".\n\n## What was read\n\n";
+  o << "- " << obs.counts.records << " records: " << obs.counts.used << " used, " << obs.counts.no_time
+    << " dropped without a time, " << obs.counts.no_position << " without a position; " << obs.counts.time_backwards
+    << " clock jumps backwards.\n";
+  o << "- Own ship: " << run.own_source << "; " << t.own.source << ", " << t.own.counts.raw << " points ("
+    << t.own.counts.duplicates << " duplicates, " << t.own.counts.outliers << " outliers dropped), " << t.own.segments.size()
+    << " segments; length " << fix(r.own_length_m, 1) << " m.\n";
+  o << "- Targets: " << t.targets.size() << " MMSIs with a track; " << r.counts.targets_never_in_range
+    << " never within " << fix(run.encounter_options.max_range_m, 0) << " m; " << r.counts.short_runs
+    << " passes shorter than " << fix(run.encounter_options.min_duration_s, 0) << " s not counted.\n\n";
+  o << "## Encounters\n\n";
+  if (r.encounters.empty()) {
+    o << "No target came within " << fix(run.encounter_options.max_range_m, 0) << " m of the own ship for "
+      << fix(run.encounter_options.min_duration_s, 0) << " s: this log has no encounters.\n\n";
+  } else {
+    o << "| # | target | name | class | avoided | start (UTC) | end (UTC) | start range [m] | start DCPA [m] | start TCPA [s] | "
+         "closest [m] | at (UTC) | why |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < r.encounters.size(); ++i) {
+      const Encounter& e = r.encounters[i];
+      if (e.series.empty()) continue;
+      const Track* tr = target_track(t, e.target_mmsi);
+      const EncounterPoint& a = start_of(e);
+      const EncounterPoint& b = end_of(e);
+      o << "| " << i + 1 << " | " << e.target_mmsi << " | " << (tr ? name_of(*tr) : "") << " | " << colav::to_string(e.type)
+        << " | " << (e.avoided ? "yes" : "no") << " | " << iso_utc(a.t) << " | " << iso_utc(b.t) << " | " << fix(a.range_m, 0)
+        << " | " << fix(a.dcpa_m, 0) << " | " << fix(a.tcpa_s, 0) << " | " << fix(e.closest_approach_m, 0) << " | "
+        << iso_utc(e.closest_approach_t) << " | " << (e.avoided ? e.start_reason : "no avoidance turn") << " |\n";
+    }
+    o << "\n";
+  }
+  o << "## NDCPA and NTCPA at the start and end of avoidance (seed 002, Tables 4.1-4.3)\n\n";
+  o << "NDCPA = DCPA / L_own, NTCPA = TCPA / (L_own / U_own); mean, median and standard deviation after removing "
+       "values with |z| >= 2; over the avoided encounters of each type.\n\n";
+  o << "| class | encounters | avoided | start NDCPA mean / median / std (kept of n) | start NTCPA | end NDCPA | end NTCPA |\n"
+       "|---|---|---|---|---|---|---|\n";
+  auto cell = [](const RobustSummary& s) {
+    return fix(s.mean, 2) + " / " + fix(s.median, 2) + " / " + fix(s.std, 2) + " (" + std::to_string(s.kept) + " of " +
+           std::to_string(s.n) + ")";
+  };
+  for (const TypeStatistics& s : statistics_by_type(r))
+    o << "| " << colav::to_string(s.type) << " | " << s.encounters << " | " << s.avoided << " | " << cell(s.start_ndcpa) << " | "
+      << cell(s.start_ntcpa) << " | " << cell(s.end_ndcpa) << " | " << cell(s.end_ntcpa) << " |\n";
+  o << "\n## Ship domain per sector (smallest NDCPA at the avoidance start)\n\n";
+  o << "| region | bearings [deg] | encounters | min NDCPA [L] | Fujii & Tanaka [L] | Goodwin [L] |\n|---|---|---|---|---|---|\n";
+  for (const DomainSector& d : domain_by_sector(r))
+    o << "| R" << d.region << " | " << fix(d.from_rad * kDeg, 1) << "–" << fix(d.to_rad * kDeg, 1) << " | " << d.encounters
+      << " | " << fix(d.min_ndcpa, 2) << " | " << fix(d.fujii_tanaka_l, 2) << " | " << fix(d.goodwin_l, 2) << " |\n";
+  if (!plots.empty()) {
+    o << "\n## Plots\n\n";
+    for (const std::string& p : plots) o << "![" << p << "](" << p << ")\n";
+  }
+  std::vector<std::string> notes = t.notes;
+  notes.insert(notes.end(), r.notes.begin(), r.notes.end());
+  if (!notes.empty()) {
+    o << "\n## Notes\n\n";
+    for (const std::string& n : notes) o << "- " << n << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace voyage::analysis

@@ -1,0 +1,453 @@
+// Tracks on a common clock (see tracks.hpp).
+#include "voyage/analysis/tracks.hpp"
+
+#include <GeographicLib/LocalCartesian.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+namespace voyage::analysis {
+
+// ---------------------------------------------------------------------------------------------
+// LocalFrame
+
+struct LocalFrame::Impl {
+  GeographicLib::LocalCartesian lc;
+};
+
+LocalFrame::LocalFrame(double origin_lat_deg, double origin_lon_deg)
+    : impl_(std::make_unique<Impl>(Impl{GeographicLib::LocalCartesian(origin_lat_deg, origin_lon_deg, 0.0)})),
+      lat0_(origin_lat_deg),
+      lon0_(origin_lon_deg) {}
+
+LocalFrame::~LocalFrame() = default;
+
+LocalFrame::LocalFrame(const LocalFrame& other)
+    : impl_(std::make_unique<Impl>(*other.impl_)), lat0_(other.lat0_), lon0_(other.lon0_) {}
+
+// No move operations are declared, so impl_ is never null and a plain member copy is safe (also
+// for self-assignment).
+LocalFrame& LocalFrame::operator=(const LocalFrame& other) {
+  *impl_ = *other.impl_;
+  lat0_ = other.lat0_;
+  lon0_ = other.lon0_;
+  return *this;
+}
+
+LocalFrame::NorthEast LocalFrame::to_local(double lat_deg, double lon_deg) const {
+  double x = 0.0, y = 0.0, z = 0.0;
+  impl_->lc.Forward(lat_deg, lon_deg, 0.0, x, y, z);  // x east, y north, z up (z < 0 away from the origin)
+  return {y, x};
+}
+
+LocalFrame::LatLon LocalFrame::to_geodetic(double north_m, double east_m) const {
+  // to_local drops z, so its inverse is the point of the ellipsoid straight below (north, east) in
+  // the frame. Reverse(x, y, 0) would not do: the plane lies above the ellipsoid (7.7 m at 10 km)
+  // and the vertical there is tilted from the plane's, so that point is about a centimetre off.
+  // Iterate on z instead: each pass drops the point onto the ellipsoid and takes its z; the height
+  // left shrinks by about (range / earth radius)^2 per pass.
+  double z = 0.0, lat = 0.0, lon = 0.0, h = 0.0;
+  for (int pass = 0; pass < 8; ++pass) {
+    impl_->lc.Reverse(east_m, north_m, z, lat, lon, h);
+    if (!(std::abs(h) > 1e-7)) break;  // 0.1 um; also stops on NaN
+    double x = 0.0, y = 0.0;
+    impl_->lc.Forward(lat, lon, 0.0, x, y, z);
+  }
+  return {lat, lon};
+}
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// ---------------------------------------------------------------------------------------------
+// Angles and interpolation
+
+double wrap_2pi(double a) {
+  double r = std::fmod(a, kTwoPi);
+  if (r < 0.0) r += kTwoPi;
+  return r >= kTwoPi ? 0.0 : r;  // -tiny + 2pi rounds to 2pi
+}
+
+double lerp(double a, double b, double w) { return a + (b - a) * w; }
+
+// Along the shorter arc from a to b; at w = 0 or 1 the end itself, so an exact raw point keeps its
+// value even when the other end is missing (NaN).
+double lerp_angle(double a, double b, double w) {
+  if (w == 0.0) return std::isnan(a) ? kNaN : wrap_2pi(a);
+  if (w == 1.0) return std::isnan(b) ? kNaN : wrap_2pi(b);
+  if (std::isnan(a) || std::isnan(b)) return kNaN;
+  return wrap_2pi(a + w * std::remainder(b - a, kTwoPi));
+}
+
+// ---------------------------------------------------------------------------------------------
+// One track
+
+void require_positive(double value, const char* name) {
+  if (!(value > 0.0)) throw std::invalid_argument(std::string("tracks: ") + name + " must be positive");
+}
+
+void check_options(const TrackOptions& o) {
+  require_positive(o.step_s, "step_s");
+  if (!std::isfinite(o.step_s)) throw std::invalid_argument("tracks: step_s must be finite");
+  require_positive(o.max_gap_s, "max_gap_s");
+  require_positive(o.own_max_gap_s, "own_max_gap_s");
+  require_positive(o.max_speed_mps, "max_speed_mps");
+}
+
+// A kept raw point in the frame.
+struct LocalPoint {
+  double t, north, east, sog, cog, heading;
+};
+
+bool finite_point(const RawPoint& p) {
+  return std::isfinite(p.t) && std::isfinite(p.lat_deg) && std::isfinite(p.lon_deg);
+}
+
+// What build_track does not report in TrackCounts, for build_tracks' notes.
+struct Built {
+  Track track;
+  std::uint64_t tickless_segments = 0;  // runs between gaps that hold no clock tick (dropped)
+  std::uint64_t tickless_points = 0;    // the kept points in them
+};
+
+// A duplicate may still carry what the kept point lacks (GGA then RMC in one epoch: only the RMC
+// has speed and course): take it, so the order of sentences in an epoch does not lose data.
+void borrow_missing(LocalPoint& kept, const RawPoint& dup) {
+  if (std::isnan(kept.sog)) kept.sog = dup.sog_mps;
+  if (std::isnan(kept.cog)) kept.cog = dup.cog_rad;
+  if (std::isnan(kept.heading)) kept.heading = dup.heading_rad;
+}
+
+// Sorted by time (stable), without duplicates and outliers, in the frame. A point without a finite
+// time or position cannot be placed or checked for speed: it counts as an outlier.
+std::vector<LocalPoint> clean(std::vector<RawPoint>& points, const LocalFrame& frame, double max_speed_mps,
+                              TrackCounts& counts) {
+  const auto bad = std::stable_partition(points.begin(), points.end(), finite_point);
+  counts.outliers += static_cast<std::uint64_t>(points.end() - bad);
+  points.erase(bad, points.end());
+  std::stable_sort(points.begin(), points.end(), [](const RawPoint& a, const RawPoint& b) { return a.t < b.t; });
+
+  std::vector<LocalPoint> kept;
+  kept.reserve(points.size());
+  for (const RawPoint& p : points) {
+    const LocalFrame::NorthEast ne = frame.to_local(p.lat_deg, p.lon_deg);
+    if (!kept.empty()) {
+      LocalPoint& last = kept.back();
+      // Against the last KEPT point: a point at the time of a dropped outlier is judged on its own.
+      if (p.t == last.t) {
+        ++counts.duplicates;
+        borrow_missing(last, p);
+        continue;
+      }
+      const double speed = std::hypot(ne.north_m - last.north, ne.east_m - last.east) / (p.t - last.t);
+      if (speed > max_speed_mps) {
+        ++counts.outliers;
+        continue;
+      }
+    }
+    kept.push_back({p.t, ne.north_m, ne.east_m, p.sog_mps, p.cog_rad, p.heading_rad});
+  }
+  return kept;
+}
+
+// The kept points split where consecutive times are more than max_gap_s apart.
+std::vector<std::vector<LocalPoint>> split_at_gaps(std::vector<LocalPoint> kept, double max_gap_s) {
+  std::vector<std::vector<LocalPoint>> runs;
+  for (LocalPoint& p : kept) {
+    if (runs.empty() || p.t - runs.back().back().t > max_gap_s) runs.emplace_back();
+    runs.back().push_back(p);
+  }
+  return runs;
+}
+
+// A missing SOG or COG from the positions: the central difference inside a run (the chord from the
+// neighbour before to the one after), forward at its first point, backward at its last. A run of
+// one point has no neighbour and keeps NaN.
+void fill_motion(std::vector<LocalPoint>& run) {
+  if (run.size() < 2) return;
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    LocalPoint& p = run[i];
+    if (!std::isnan(p.sog) && !std::isnan(p.cog)) continue;
+    const LocalPoint& a = run[i == 0 ? 0 : i - 1];
+    const LocalPoint& b = run[i + 1 == run.size() ? i : i + 1];
+    const double dn = b.north - a.north, de = b.east - a.east;
+    if (std::isnan(p.sog)) p.sog = std::hypot(dn, de) / (b.t - a.t);
+    if (std::isnan(p.cog)) p.cog = wrap_2pi(std::atan2(de, dn));
+  }
+}
+
+// The first and last k with k*step inside [first, last] (k0 > k1 when there is none). The quotient
+// is rounded, so k is nudged where k*step lands on the wrong side of a bound.
+std::pair<std::int64_t, std::int64_t> tick_range(double first, double last, double step) {
+  auto k0 = static_cast<std::int64_t>(std::ceil(first / step));
+  if (static_cast<double>(k0 - 1) * step >= first) --k0;
+  if (static_cast<double>(k0) * step < first) ++k0;
+  auto k1 = static_cast<std::int64_t>(std::floor(last / step));
+  if (static_cast<double>(k1 + 1) * step <= last) ++k1;
+  if (static_cast<double>(k1) * step > last) --k1;
+  return {k0, k1};
+}
+
+TrackSample interpolate(const LocalPoint& a, const LocalPoint& b, double t) {
+  const double w = b.t > a.t ? (t - a.t) / (b.t - a.t) : 0.0;
+  TrackSample s;
+  s.t = t;
+  s.north_m = lerp(a.north, b.north, w);
+  s.east_m = lerp(a.east, b.east, w);
+  s.sog_mps = lerp(a.sog, b.sog, w);
+  s.cog_rad = lerp_angle(a.cog, b.cog, w);
+  s.heading_rad = lerp_angle(a.heading, b.heading, w);
+  return s;
+}
+
+// The run at every clock tick inside it. Ticks without a speed or course (a lone point that
+// reported neither) are not samples: TrackSample promises both.
+std::vector<TrackSample> resample(const std::vector<LocalPoint>& run, double step) {
+  std::vector<TrackSample> out;
+  const auto [k0, k1] = tick_range(run.front().t, run.back().t, step);
+  std::size_t i = 0;
+  for (std::int64_t k = k0; k <= k1; ++k) {
+    const double t = static_cast<double>(k) * step;
+    while (i + 1 < run.size() && run[i + 1].t < t) ++i;  // run[i].t <= t <= run[i + 1].t
+    const LocalPoint& b = run[std::min(i + 1, run.size() - 1)];
+    TrackSample s = interpolate(run[i], b, t);
+    if (std::isnan(s.sog_mps) || std::isnan(s.cog_rad)) continue;
+    out.push_back(s);
+  }
+  return out;
+}
+
+Built build(std::vector<RawPoint> points, const LocalFrame& frame, double max_gap_s, const TrackOptions& options) {
+  check_options(options);
+  require_positive(max_gap_s, "max_gap_s");
+  Built b;
+  b.track.counts.raw = points.size();
+  std::vector<LocalPoint> kept = clean(points, frame, options.max_speed_mps, b.track.counts);
+  for (std::vector<LocalPoint>& run : split_at_gaps(std::move(kept), max_gap_s)) {
+    fill_motion(run);
+    TrackSegment seg{resample(run, options.step_s)};
+    if (seg.samples.empty()) {
+      ++b.tickless_segments;
+      b.tickless_points += run.size();
+      continue;
+    }
+    b.track.segments.push_back(std::move(seg));
+  }
+  // gaps = segments - 1 of the track as returned: a run dropped for want of a tick leaves one hole
+  // where there were two gaps, and a caller sees only the holes (the dropped runs go in the notes).
+  b.track.counts.gaps = b.track.segments.empty() ? 0 : b.track.segments.size() - 1;
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Own ship and targets
+
+RawPoint raw_from(const OwnFix& f) { return {f.t, f.lat_deg, f.lon_deg, f.sog_mps, f.cog_rad, kNaN}; }
+
+RawPoint raw_from(const AisPosition& a) { return {a.t, a.lat_deg, a.lon_deg, a.sog_mps, a.cog_rad, a.heading_rad}; }
+
+// What the own track is built from.
+struct OwnSource {
+  std::vector<RawPoint> points;
+  std::optional<std::uint32_t> mmsi;  // never a target; Track::mmsi (0 when unknown)
+  std::string source;
+  double max_gap_s = 0.0;
+  bool gps = false;  // heading from obs.headings
+};
+
+// "GPS (RMC, GGA)": the fix formatters present, the usual three first in that order.
+std::string gps_source(const std::vector<OwnFix>& fixes) {
+  std::set<std::string> formatters;
+  for (const OwnFix& f : fixes)
+    formatters.insert(f.source.size() >= 3 ? f.source.substr(f.source.size() - 3) : f.source);
+  std::vector<std::string> names;
+  for (const char* usual : {"RMC", "GGA", "GLL"})
+    if (formatters.erase(usual)) names.emplace_back(usual);
+  names.insert(names.end(), formatters.begin(), formatters.end());
+  std::string out = "GPS (";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out + ")";
+}
+
+std::string mmsi_text(std::optional<std::uint32_t> mmsi) {
+  return mmsi ? "MMSI " + std::to_string(*mmsi) : "no MMSI";
+}
+
+OwnSource choose_own(const Observations& obs, std::optional<std::uint32_t> own_mmsi, const TrackOptions& options,
+                     std::vector<std::string>& notes) {
+  OwnSource own;
+  if (own_mmsi && own_mmsi != obs.vdo_mmsi) {
+    own.mmsi = own_mmsi;
+    own.source = "AIS VDM";
+    own.max_gap_s = options.max_gap_s;  // AIS reporting intervals, not a GPS's
+    for (const AisPosition& a : obs.ais)
+      if (a.mmsi == *own_mmsi) own.points.push_back(raw_from(a));
+    notes.push_back("own ship: MMSI " + std::to_string(*own_mmsi) + " as asked, from its AIS reports (" +
+                    std::to_string(own.points.size()) + ")" +
+                    (obs.vdo_mmsi ? "; the VDO sender MMSI " + std::to_string(*obs.vdo_mmsi) + " is not used" : ""));
+    return own;
+  }
+  own.mmsi = obs.vdo_mmsi;
+  if (!obs.fixes.empty()) {
+    own.source = gps_source(obs.fixes);
+    own.max_gap_s = options.own_max_gap_s;
+    own.gps = true;
+    for (const OwnFix& f : obs.fixes) own.points.push_back(raw_from(f));
+    std::size_t vdo = 0;
+    for (const AisPosition& a : obs.ais) vdo += a.own_ship ? 1 : 0;
+    notes.push_back("own ship (" + mmsi_text(own.mmsi) + "): " + own.source + ", " + std::to_string(own.points.size()) +
+                    " fixes" + (vdo ? "; its " + std::to_string(vdo) + " VDO reports are not used" : ""));
+    return own;
+  }
+  own.source = "AIS VDO";
+  own.max_gap_s = options.max_gap_s;
+  for (const AisPosition& a : obs.ais)
+    if (a.own_ship && (!obs.vdo_mmsi || a.mmsi == *obs.vdo_mmsi)) own.points.push_back(raw_from(a));
+  notes.push_back("own ship (" + mmsi_text(own.mmsi) + "): no GPS fix in the log, from the VDO reports (" +
+                  std::to_string(own.points.size()) + ")");
+  return own;
+}
+
+// The own ship's first raw point in time (the first of equal times in input order).
+std::optional<LocalFrame> frame_of(const std::vector<RawPoint>& points) {
+  const RawPoint* first = nullptr;
+  for (const RawPoint& p : points)
+    if (finite_point(p) && (!first || p.t < first->t)) first = &p;
+  if (!first) return std::nullopt;
+  return LocalFrame(first->lat_deg, first->lon_deg);
+}
+
+// Heading observations with a finite time and value, in time order.
+std::vector<HeadingObs> sorted_headings(const std::vector<HeadingObs>& headings) {
+  std::vector<HeadingObs> out;
+  for (const HeadingObs& h : headings)
+    if (std::isfinite(h.t) && std::isfinite(h.heading_rad)) out.push_back(h);
+  std::stable_sort(out.begin(), out.end(), [](const HeadingObs& a, const HeadingObs& b) { return a.t < b.t; });
+  return out;
+}
+
+// The heading at t: an observation at t itself, else along the shorter arc between the two either
+// side when they are at most max_gap_s apart, else NaN.
+double heading_at(const std::vector<HeadingObs>& h, double t, double max_gap_s) {
+  const auto after = std::upper_bound(h.begin(), h.end(), t, [](double x, const HeadingObs& o) { return x < o.t; });
+  if (after != h.begin() && std::prev(after)->t == t) return wrap_2pi(std::prev(after)->heading_rad);
+  if (after == h.begin() || after == h.end()) return kNaN;
+  const HeadingObs& a = *std::prev(after);
+  if (after->t - a.t > max_gap_s) return kNaN;
+  return lerp_angle(a.heading_rad, after->heading_rad, (t - a.t) / (after->t - a.t));
+}
+
+void apply_headings(Track& track, const std::vector<HeadingObs>& observations, double max_gap_s,
+                    std::vector<std::string>& notes) {
+  const std::vector<HeadingObs> h = sorted_headings(observations);
+  std::uint64_t with = 0, total = 0;
+  for (TrackSegment& seg : track.segments)
+    for (TrackSample& s : seg.samples) {
+      s.heading_rad = heading_at(h, s.t, max_gap_s);
+      ++total;
+      with += std::isnan(s.heading_rad) ? 0 : 1;
+    }
+  std::set<std::string> sources;
+  for (const HeadingObs& o : h) sources.insert(o.source);
+  std::string names;
+  for (const std::string& s : sources) names += (names.empty() ? "" : ", ") + s;
+  notes.push_back("own heading: " + std::to_string(h.size()) + " observations" + (names.empty() ? "" : " (" + names + ")") +
+                  ", " + std::to_string(with) + " of " + std::to_string(total) + " ticks have one");
+}
+
+std::optional<AisStatic> statics_of(const Observations& obs, std::optional<std::uint32_t> mmsi) {
+  if (!mmsi) return std::nullopt;
+  const auto it = obs.statics.find(*mmsi);
+  if (it == obs.statics.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string counts_text(const Built& b) {
+  const TrackCounts& c = b.track.counts;
+  return std::to_string(c.raw) + " points, " + std::to_string(c.duplicates) + " duplicates, " +
+         std::to_string(c.outliers) + " outliers, " + std::to_string(b.tickless_segments) +
+         " pieces between gaps without a clock tick (" + std::to_string(b.tickless_points) + " points)";
+}
+
+void label_own(Track& track, const Observations& obs, const OwnSource& own) {
+  track.own = true;
+  track.mmsi = own.mmsi.value_or(0);
+  track.statics = statics_of(obs, own.mmsi);
+  if (!own.points.empty()) track.source = own.source;
+}
+
+void build_own(Tracks& out, const Observations& obs, const OwnSource& own, const TrackOptions& options) {
+  out.frame = frame_of(own.points);
+  if (!out.frame) {
+    label_own(out.own, obs, own);
+    out.notes.push_back("no own-ship position in the log (" + own.source + "): no frame, no tracks");
+    return;
+  }
+  Built b = build(own.points, *out.frame, own.max_gap_s, options);
+  out.own = std::move(b.track);
+  label_own(out.own, obs, own);
+  if (own.gps) apply_headings(out.own, obs.headings, options.own_max_gap_s, out.notes);
+  out.notes.push_back("own track: " + counts_text(b) + ", " + std::to_string(out.own.counts.gaps) + " gaps");
+  if (out.own.segments.empty()) out.notes.push_back("own track: no sample on the clock");
+}
+
+void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint32_t> own_mmsi,
+                   const TrackOptions& options) {
+  std::map<std::uint32_t, std::vector<RawPoint>> by_mmsi;  // ascending MMSI
+  for (const AisPosition& a : obs.ais)
+    if (!a.own_ship && a.mmsi != own_mmsi) by_mmsi[a.mmsi].push_back(raw_from(a));
+  for (auto& [mmsi, points] : by_mmsi) {
+    Built b = build(std::move(points), *out.frame, options.max_gap_s, options);
+    if (b.track.segments.empty()) {
+      out.notes.push_back("target MMSI " + std::to_string(mmsi) + " dropped, no sample on the clock: " + counts_text(b));
+      continue;
+    }
+    b.track.mmsi = mmsi;
+    b.track.source = "AIS VDM";
+    b.track.statics = statics_of(obs, mmsi);
+    out.targets.push_back(std::move(b.track));
+  }
+  out.notes.push_back("targets: " + std::to_string(out.targets.size()) + " tracks of " + std::to_string(by_mmsi.size()) +
+                      " MMSIs");
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Public
+
+Track build_track(std::vector<RawPoint> points, const LocalFrame& frame, double max_gap_s, const TrackOptions& options) {
+  return build(std::move(points), frame, max_gap_s, options).track;
+}
+
+Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mmsi, const TrackOptions& options) {
+  check_options(options);
+  Tracks out;
+  const OwnSource own = choose_own(obs, own_mmsi, options, out.notes);
+  build_own(out, obs, own, options);
+  if (out.frame) build_targets(out, obs, own.mmsi, options);
+  return out;
+}
+
+const TrackSample* sample_at(const Track& track, UtcSeconds t, double step_s) {
+  if (!(step_s > 0.0) || !std::isfinite(t)) return nullptr;
+  // Tick times k*step computed elsewhere may differ in the last bits; a thousandth of a step is
+  // far below any difference between two ticks.
+  const double tol = 1e-3 * step_s;
+  const auto& segs = track.segments;
+  const auto seg = std::partition_point(segs.begin(), segs.end(), [&](const TrackSegment& s) {
+    return !s.samples.empty() && s.samples.back().t + tol < t;
+  });
+  if (seg == segs.end() || seg->samples.empty() || t < seg->samples.front().t - tol) return nullptr;
+  const long long last = static_cast<long long>(seg->samples.size()) - 1;
+  const long long i = std::clamp(std::llround((t - seg->samples.front().t) / step_s), 0LL, last);
+  return &seg->samples[static_cast<std::size_t>(i)];
+}
+
+}  // namespace voyage::analysis
