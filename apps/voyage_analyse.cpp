@@ -10,6 +10,7 @@
 
 #include "guidance/config.hpp"
 #include "guidance/version.hpp"
+#include "gnuplot.hpp"
 #include "input_files.hpp"
 #include "output_files.hpp"
 #include "voyage/analysis/analysis_outputs.hpp"
@@ -65,7 +66,8 @@ CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
       "common 1 s clock, encounters within 2 NM, the own ship's avoidance start and end in each, NDCPA/NTCPA\n"
       "statistics per encounter type and the ship domain per sector.\n"
       "Writes into --out: encounters.csv, encounter_series.csv, statistics.json, report.md, tracks.geojson,\n"
-      "encounters.geojson (all or none). Thresholds in --config's `analysis:` block (see README).\n"
+      "encounters.geojson, track.png, encounter-N.png, domain.png and replay/encounter-N.html (own ship\n"
+      "fixed at the centre), all or none. Thresholds in --config's `analysis:` block (see README).\n"
       "Example: voyage analyse ../shared/corpus/voyages/vdrplayer_Hakefjord.txt --own-length-m 12 --out hakefjord");
   a->add_option("logs", f.logs, "input logs of one voyage, in time order ('-' for standard input)")->required();
   a->add_option("--own-mmsi", f.own_mmsi, "the own ship's MMSI (default: the VDO sender)")->check(CLI::Range(1u, 999999999u));
@@ -73,6 +75,8 @@ CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
       ->check(CLI::Range(1.0, 500.0));
   a->add_option("--config", f.config, "YAML with an `analysis:` block of thresholds");
   a->add_option("--out", f.out_dir, "output directory (created; files are written whole or not at all)")->required();
+  a->add_flag("--no-plots", f.no_plots, "write no PNGs (track.png, encounter-N.png, domain.png; gnuplot not needed)");
+  a->add_flag("--no-replay", f.no_replay, "write no HTML replay pages (replay/encounter-N.html)");
   a->add_flag("--quiet", f.quiet, "no summary on stderr (errors and warnings are still printed)");
   return a;
 }
@@ -84,6 +88,7 @@ int run_analyse(const AnalyseFlags& f) {
   if (f.own_length_m) eo.own_length_m = *f.own_length_m;
   for (const std::string& l : f.logs) check_readable(l);
   check_out_dir(f.out_dir);
+  if (!f.no_plots) require_gnuplot("voyage analyse's PNGs (use --no-plots to skip them)");
 
   va::ObservationCollector collector;
   for (const std::string& l : f.logs) {
@@ -120,11 +125,11 @@ int run_analyse(const AnalyseFlags& f) {
     try {
       enc = va::find_encounters(tracks, eo, to.step_s);
     } catch (const std::invalid_argument& e) {
-      const std::string what = e.what();
-      if (what.find("own_length_m") != std::string::npos)
-        throw ConfigError("--own-length-m", "none", "needed: the own ship has no AIS static length (" + what + ")");
-      throw ConfigError("analysis", "", what, f.config.empty() ? "defaults" : f.config);
+      throw ConfigError("analysis", "", e.what(), f.config.empty() ? "defaults" : f.config);
     }
+    if (!enc.encounters.empty() && std::isnan(enc.own_length_m))
+      warnings.push_back("no own-ship length (no AIS static length in the log): NDCPA and NTCPA are NaN; give --own-length-m");
+    if (tracks.targets.empty()) warnings.push_back("the log has no AIS target: no encounter can be found");
   }
   for (const std::string& w : warnings) enc.notes.push_back(w);
 
@@ -132,10 +137,39 @@ int run_analyse(const AnalyseFlags& f) {
   files.emplace_back("encounters.csv", va::encounters_csv(enc));
   files.emplace_back("encounter_series.csv", va::encounter_series_csv(enc));
   files.emplace_back("statistics.json", va::statistics_json(run, obs, tracks, enc).dump(2) + "\n");
-  files.emplace_back("report.md", va::report_markdown(run, obs, tracks, enc, {}));
+  std::vector<std::string> plots;
+  if (!f.no_plots && tracks.frame) {
+    const va::TracksPlotData tp = va::tracks_plot_data(tracks, enc);
+    files.emplace_back("track.png", render_png("plots/voyage-track", {{"own", tp.own}, {"targets", tp.targets}, {"cpa", tp.cpa}},
+                                               {{"title", "'own ship and the targets it met (local plane, m)'"}}));
+    plots.push_back("track.png");
+    for (std::size_t i = 0; i < enc.encounters.size(); ++i) {
+      const va::EncounterPlotData d = va::encounter_plot_data(enc, i);
+      auto gp = [](double v) { return std::isnan(v) ? std::string("NaN") : std::to_string(v); };
+      const std::string name = "encounter-" + std::to_string(i + 1) + ".png";
+      files.emplace_back(name, render_png("plots/voyage-encounter", {{"csv", d.csv}},
+                                          {{"title", "'encounter " + std::to_string(i + 1) + ": MMSI " +
+                                                         std::to_string(enc.encounters[i].target_mmsi) + "'"},
+                                           {"start_s", gp(d.start_s)},
+                                           {"end_s", gp(d.end_s)}}));
+      plots.push_back(name);
+    }
+    bool any_avoided = false;
+    for (const auto& e : enc.encounters) any_avoided = any_avoided || e.avoided;
+    if (any_avoided) {
+      files.emplace_back("domain.png", render_png("plots/voyage-domain", {{"csv", va::domain_plot_csv(enc)}},
+                                                  {{"title", "'ship domain: data against Fujii & Tanaka and Goodwin (own lengths)'"}}));
+      plots.push_back("domain.png");
+    }
+  }
+  const bool replays = !f.no_replay && tracks.frame && !enc.encounters.empty();
+  if (replays)
+    for (std::size_t i = 0; i < enc.encounters.size(); ++i)
+      files.emplace_back("replay/encounter-" + std::to_string(i + 1) + ".html", va::encounter_replay_html(tracks, enc, i));
+  files.emplace_back("report.md", va::report_markdown(run, obs, tracks, enc, plots));
   files.emplace_back("tracks.geojson", va::tracks_geojson(tracks));
   files.emplace_back("encounters.geojson", va::encounters_geojson(tracks, enc));
-  commit_outputs(f.out_dir, std::move(files), false);
+  commit_outputs(f.out_dir, std::move(files), replays);
 
   for (const std::string& w : warnings) std::cerr << "voyage: warning: " << w << "\n";
   if (!f.quiet) {

@@ -17,6 +17,8 @@ struct AnalyseFlags {
   std::optional<double> own_length_m;     // L_own; default: the own ship's AIS static length
   std::string config;                     // YAML with an `analysis:` block (thresholds); empty = defaults
   std::string out_dir;                    // output directory
+  bool no_plots = false;                  // no PNGs (gnuplot not needed)
+  bool no_replay = false;                 // no HTML replay pages (replay/encounter-N.html)
   bool quiet = false;                     // no summary on stderr
 };
 

@@ -17,7 +17,10 @@ set(GUIDANCE_EMBEDDED_FILES
   plots/fit-nomoto=${PROJECT_SOURCE_DIR}/plots/fit-nomoto.gp
   plots/robust=${PROJECT_SOURCE_DIR}/plots/robust.gp
   plots/pareto=${PROJECT_SOURCE_DIR}/plots/pareto.gp
-  plots/colav-grid=${PROJECT_SOURCE_DIR}/plots/colav-grid.gp)
+  plots/colav-grid=${PROJECT_SOURCE_DIR}/plots/colav-grid.gp
+  plots/voyage-track=${PROJECT_SOURCE_DIR}/plots/voyage-track.gp
+  plots/voyage-encounter=${PROJECT_SOURCE_DIR}/plots/voyage-encounter.gp
+  plots/voyage-domain=${PROJECT_SOURCE_DIR}/plots/voyage-domain.gp)
 set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_configs.cpp)
 set(embedded_deps)
 foreach(pair IN LISTS GUIDANCE_EMBEDDED_FILES)

@@ -300,12 +300,22 @@ TEST_CASE("A tick missing from a track ends the run", "[encounters]") {
   CHECK(r.encounters[1].series.front().t == kT0 + 101.0);
 }
 
-TEST_CASE("L_own: the option, else the own static length, else an error naming own_length_m", "[encounters]") {
+TEST_CASE("L_own: the option, else the own static length, else NaN normalised figures and a note", "[encounters]") {
   Tracks t = head_on_pair();
   SECTION("missing") {
-    REQUIRE_THROWS_WITH(find_encounters(t, EncounterOptions{}, kStep), Catch::Contains("own_length_m"));
-    t.own.statics = AisStatic{};  // static data without a length
-    REQUIRE_THROWS_WITH(find_encounters(t, EncounterOptions{}, kStep), Catch::Contains("own_length_m"));
+    for (int with_statics = 0; with_statics < 2; ++with_statics) {
+      if (with_statics) t.own.statics = AisStatic{};  // static data without a length
+      const EncounterResult r = find_encounters(t, EncounterOptions{}, kStep);
+      CHECK(std::isnan(r.own_length_m));
+      REQUIRE(r.encounters.size() == 1);
+      const EncounterPoint& p = r.encounters[0].series[10];
+      CHECK(p.dcpa_m == Approx(100.0).margin(1e-9));  // the geometry does not need the length
+      CHECK(std::isnan(p.ndcpa));
+      CHECK(std::isnan(p.ntcpa));
+      bool noted = false;
+      for (const std::string& n : r.notes) noted = noted || n.find("NDCPA and NTCPA are NaN") != std::string::npos;
+      CHECK(noted);
+    }
   }
   SECTION("from the static data") {
     AisStatic st;

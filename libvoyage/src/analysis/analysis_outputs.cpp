@@ -3,7 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <set>
 #include <sstream>
+
+#include "colav/domain.hpp"
+#include "colav/replay_html.hpp"
 
 namespace voyage::analysis {
 namespace {
@@ -269,7 +273,9 @@ std::string report_markdown(const AnalysisRun& run, const Observations& obs, con
     << " never within " << fix(run.encounter_options.max_range_m, 0) << " m; " << r.counts.short_runs
     << " passes shorter than " << fix(run.encounter_options.min_duration_s, 0) << " s not counted.\n\n";
   o << "## Encounters\n\n";
-  if (r.encounters.empty()) {
+  if (t.targets.empty()) {
+    o << "The log has no AIS target track: no encounters.\n\n";
+  } else if (r.encounters.empty()) {
     o << "No target came within " << fix(run.encounter_options.max_range_m, 0) << " m of the own ship for "
       << fix(run.encounter_options.min_duration_s, 0) << " s: this log has no encounters.\n\n";
   } else {
@@ -316,6 +322,126 @@ std::string report_markdown(const AnalysisRun& run, const Observations& obs, con
     for (const std::string& n : notes) o << "- " << n << "\n";
   }
   return o.str();
+}
+
+TracksPlotData tracks_plot_data(const Tracks& t, const EncounterResult& r, std::size_t every) {
+  TracksPlotData d;
+  if (every == 0) every = 1;
+  double t0 = kNaN;
+  for (const TrackSegment& s : t.own.segments)
+    if (!s.samples.empty()) {
+      t0 = s.samples.front().t;
+      break;
+    }
+  std::ostringstream own, tg, cpa;
+  own << "mmsi,t_s,north_m,east_m\n";
+  tg << "mmsi,t_s,north_m,east_m\n";
+  cpa << "encounter,north_m,east_m\n";
+  auto write = [&](std::ostringstream& o, const Track& tr) {
+    for (const TrackSegment& s : tr.segments) {
+      for (std::size_t k = 0; k < s.samples.size(); k += every) {
+        const TrackSample& x = s.samples[k];
+        o << tr.mmsi << ',' << num(x.t - t0) << ',' << num(x.north_m) << ',' << num(x.east_m) << '\n';
+      }
+      o << '\n';  // a blank line: gnuplot does not join segments
+    }
+  };
+  write(own, t.own);
+  std::set<std::uint32_t> met;
+  for (const Encounter& e : r.encounters) met.insert(e.target_mmsi);
+  for (const Track& tr : t.targets)
+    if (met.count(tr.mmsi)) write(tg, tr);
+  for (std::size_t i = 0; i < r.encounters.size(); ++i) {
+    const Encounter& e = r.encounters[i];
+    const Track* tr = target_track(t, e.target_mmsi);
+    const TrackSample* x = tr ? target_sample(*tr, e.closest_approach_t) : nullptr;
+    if (x) cpa << i + 1 << ',' << num(x->north_m) << ',' << num(x->east_m) << '\n';
+  }
+  d.own = own.str();
+  d.targets = tg.str();
+  d.cpa = cpa.str();
+  return d;
+}
+
+EncounterPlotData encounter_plot_data(const EncounterResult& r, std::size_t i) {
+  EncounterPlotData d;
+  const Encounter& e = r.encounters.at(i);
+  if (e.series.empty()) return d;
+  const double t0 = e.series.front().t;
+  std::ostringstream o;
+  o << "t_s,range_m,dcpa_m,tcpa_s\n";
+  for (const EncounterPoint& p : e.series) o << num(p.t - t0) << ',' << num(p.range_m) << ',' << num(p.dcpa_m) << ',' << num(p.tcpa_s) << '\n';
+  d.csv = o.str();
+  if (e.avoided && e.start) d.start_s = e.start->t - t0;
+  if (e.avoided && e.end) d.end_s = e.end->t - t0;
+  return d;
+}
+
+std::string domain_plot_csv(const EncounterResult& r) {
+  std::ostringstream o;
+  o << "bearing_deg,min_ndcpa\n";
+  for (const DomainSector& d : domain_by_sector(r)) {
+    if (std::isnan(d.min_ndcpa)) continue;
+    double from = d.from_rad * kDeg, to = d.to_rad * kDeg;
+    if (to < from) to += 360.0;  // R1 wraps through north
+    o << num(from) << ',' << num(d.min_ndcpa) << '\n' << num(to) << ',' << num(d.min_ndcpa) << "\n\n";
+  }
+  o << "\n";  // two blank lines: the models are gnuplot's second data block (index 1)
+  o << "bearing_deg,fujii_tanaka_l,goodwin_l\n";
+  const double L = r.own_length_m;
+  const colav::FujiiTanakaDomain ft{L};
+  const colav::GoodwinDomain gw{};
+  for (int deg = 0; deg <= 360; ++deg) {
+    const double b = (deg % 360) / kDeg;
+    o << deg << ',' << num(ft.boundary_range_m(b) / L) << ',' << num(gw.boundary_range_m(b) / L) << '\n';
+  }
+  return o.str();
+}
+
+std::string encounter_replay_html(const Tracks& t, const EncounterResult& r, std::size_t i) {
+  const Encounter& e = r.encounters.at(i);
+  const Track* tr = target_track(t, e.target_mmsi);
+  if (!tr || e.series.empty()) throw std::invalid_argument("encounter " + std::to_string(i + 1) + " has no target track");
+  const double step = e.series.size() > 1 ? e.series[1].t - e.series[0].t : 1.0;
+  const double t0 = e.series.front().t;
+  const double L = std::isfinite(r.own_length_m) ? r.own_length_m : 20.0;
+  const double Lt = tr->statics && std::isfinite(tr->statics->length_m) ? tr->statics->length_m : 50.0;
+  const double Bt = tr->statics && std::isfinite(tr->statics->beam_m) ? tr->statics->beam_m : Lt / 6.5;
+  colav::Replay rp;
+  rp.title = "Encounter " + std::to_string(i + 1) + ": " + std::to_string(e.target_mmsi) + (name_of(*tr).empty() ? "" : " " + name_of(*tr)) +
+             " (" + colav::to_string(e.type) + ")";
+  colav::ReplayShip own{"own ship", L, std::isfinite(t.own.statics ? t.own.statics->beam_m : kNaN) ? t.own.statics->beam_m : L / 3.5, "", {}};
+  colav::ReplayShip tgt{name_of(*tr).empty() ? std::to_string(e.target_mmsi) : name_of(*tr), Lt, Bt, "", {}};
+  auto heading = [](const TrackSample& x) { return std::isfinite(x.heading_rad) ? x.heading_rad : x.cog_rad; };
+  for (const EncounterPoint& p : e.series) {
+    const TrackSample* a = sample_at(t.own, p.t, step);
+    const TrackSample* b = sample_at(*tr, p.t, step);
+    if (!a || !b) continue;
+    own.track.push_back({p.t - t0, a->north_m, a->east_m, heading(*a)});
+    tgt.track.push_back({p.t - t0, b->north_m, b->east_m, heading(*b)});
+  }
+  rp.ships = {own, tgt};
+  colav::ReplayShape domain;
+  domain.label = "Fujii & Tanaka domain (4 L x 1.6 L)";
+  domain.outline = colav::domain_outline(colav::FujiiTanakaDomain{L});
+  domain.ship = 0;
+  domain.rotate_with_heading = true;
+  domain.dashed = true;
+  rp.shapes.push_back(domain);
+  const TrackSample* a = sample_at(t.own, e.closest_approach_t, step);
+  const TrackSample* b = sample_at(*tr, e.closest_approach_t, step);
+  if (a && b) rp.cpa = colav::ReplayCpa{e.closest_approach_t - t0, {a->north_m, a->east_m}, {b->north_m, b->east_m}, "closest approach"};
+  rp.legend = {{"class", colav::to_string(e.type)},
+               {"avoided", e.avoided ? "yes" : "no"},
+               {"first tick", iso_utc(t0)},
+               {"closest approach", fix(e.closest_approach_m, 0) + " m at " + iso_utc(e.closest_approach_t)}};
+  if (e.avoided) {
+    rp.legend.emplace_back("avoidance start", iso_utc(e.start->t) + ": " + e.start_reason);
+    rp.legend.emplace_back("avoidance end", iso_utc(e.end->t) + ": " + e.end_reason);
+  }
+  colav::ReplayOptions opt;
+  opt.view = colav::ReplayView::own_centred;
+  return colav::replay_html(rp, opt);
 }
 
 }  // namespace voyage::analysis

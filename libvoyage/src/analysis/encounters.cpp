@@ -83,13 +83,10 @@ struct OwnLength {
 
 OwnLength own_length(const Tracks& tracks, const EncounterOptions& o) {
   if (!std::isnan(o.own_length_m)) return {o.own_length_m, "L_own " + number(o.own_length_m) + " m from own_length_m"};
-  if (!tracks.own.statics || std::isnan(tracks.own.statics->length_m))
-    throw std::invalid_argument(
-        "own_length_m is not set (NaN) and the own ship's static data give no length: set EncounterOptions.own_length_m");
+  // Without a length the geometry still stands; only the normalised figures cannot be formed.
+  if (!tracks.own.statics || !(std::isfinite(tracks.own.statics->length_m) && tracks.own.statics->length_m > 0.0))
+    return {kNaN, "no own-ship length (own_length_m not set, no AIS static length): NDCPA and NTCPA are NaN"};
   const double len = tracks.own.statics->length_m;
-  if (!(std::isfinite(len) && len > 0.0))
-    throw std::invalid_argument("own_length_m is not set (NaN) and the own ship's static length is not > 0, got " +
-                                number(len));
   return {len, "L_own " + number(len) + " m from the own ship's AIS static data"};
 }
 

@@ -33,6 +33,31 @@ std::string tracks_geojson(const Tracks& t);
 // figures as properties (NaN as the string "NaN": JSON has no literal for it).
 std::string encounters_geojson(const Tracks& t, const EncounterResult& r);
 
+// Plot data in the local frame: the own ship's track and the tracks of the targets that had an
+// encounter, every `every`-th tick (mmsi, t_s from the own track's first tick, north_m, east_m),
+// and the closest approaches (encounter, north_m, east_m of the target).
+struct TracksPlotData {
+  std::string own, targets, cpa;  // targets: one block per MMSI, blank-line separated
+};
+TracksPlotData tracks_plot_data(const Tracks& t, const EncounterResult& r, std::size_t every = 5);
+
+// Encounter i's (0-based) ticks for plotting: t_s (from its first tick), range_m, dcpa_m, tcpa_s;
+// and the avoidance start and end times (NaN when not avoided) for the marks.
+struct EncounterPlotData {
+  std::string csv;
+  double start_s = kNaN, end_s = kNaN;
+};
+EncounterPlotData encounter_plot_data(const EncounterResult& r, std::size_t i);
+
+// The domain per sector (domain_by_sector) as polar plot data: bearing_deg, min_ndcpa (one row
+// per sector end point), then the Fujii & Tanaka ellipse and Goodwin's sectors in own lengths
+// (bearing_deg, fujii_tanaka_l, goodwin_l every degree).
+std::string domain_plot_csv(const EncounterResult& r);
+
+// A self-contained HTML replay of encounter i (0-based) with the own ship fixed at the centre
+// (libcolav's replay writer, own_centred view), its Fujii & Tanaka domain, both tracks and the CPA.
+std::string encounter_replay_html(const Tracks& t, const EncounterResult& r, std::size_t i);
+
 struct AnalysisRun {
   std::vector<std::string> logs;       // input files, as named
   std::string version;                 // the toolkit's version

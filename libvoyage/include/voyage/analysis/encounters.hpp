@@ -44,7 +44,7 @@ struct EncounterOptions {
   double heading_smoothing_s = 15.0;  // centred moving average of the own heading before the detector,
                                       // so a small craft's yaw in waves is not a turn (0 = none) [s]
   double risk_dcpa_m = 1852.0;        // a turn avoids only a target whose DCPA at the start is within this [m]
-  double own_length_m = kNaN;         // L_own; NaN = from the own ship's static data (error if none)
+  double own_length_m = kNaN;         // L_own; NaN = from the own ship's static data (NDCPA, NTCPA NaN if none)
 };
 
 struct EncounterPoint {
@@ -82,8 +82,9 @@ struct EncounterResult {
   std::vector<std::string> notes;
 };
 
-// Throws std::invalid_argument naming the option for a non-positive range, time or threshold, and
-// when own_length_m is NaN and the own track has no static length.
+// Throws std::invalid_argument naming the option for a non-positive range, time or threshold. With
+// own_length_m NaN and no static length on the own track, own_length_m is NaN in the result, NDCPA
+// and NTCPA are NaN and a note says so (the geometry does not need the length).
 EncounterResult find_encounters(const Tracks& tracks, const EncounterOptions& options, double step_s);
 
 // Mean, median and standard deviation (sample, n - 1) after dropping the values with |z| >= 2
