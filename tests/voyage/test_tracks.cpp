@@ -406,10 +406,13 @@ TEST_CASE("build_tracks: own_mmsi other than the VDO sender takes that MMSI's AI
   REQUIRE(tracks.own.statics);
   CHECK(tracks.own.statics->name == "BRAVO");
   CHECK(tracks.own.counts.raw == 7);
-  // kB is no target now; kOwn's VDM reports are (the VDO reports never are).
+  // kB is no target now; the logging ship kOwn is, from its VDO and VDM reports together (7 of
+  // each at the same times: the VDM ones are duplicates).
   CHECK(target_mmsis(tracks) == std::vector<std::uint32_t>{kA, kOwn});
   REQUIRE(tracks.targets.size() == 2);
-  CHECK(tracks.targets[1].counts.raw == 7);
+  CHECK(tracks.targets[1].counts.raw == 14);
+  CHECK(tracks.targets[1].counts.duplicates == 7);
+  CHECK(tracks.targets[1].source == "AIS VDO (the logging ship)");
   CHECK_FALSE(tracks.targets[1].own);
 
   SECTION("an MMSI without reports: no frame, even though the log has GPS fixes") {
@@ -467,5 +470,28 @@ TEST_CASE("sample_at: hits on the ticks of a segment, misses outside every segme
     CHECK(s->t == 10.5);
     CHECK(s->north_m == Approx(52.5).margin(1e-6));
     CHECK(sample_count(half) == 2 * 201);
+  }
+}
+
+TEST_CASE("build_track: a bad first fix does not condemn the track; a late jump stays an outlier run", "[tracks][clean]") {
+  const va::LocalFrame f(58.0, 10.0);
+  const va::TrackOptions options;
+  SECTION("bad first fix: the consistent points that follow re-anchor the track") {
+    std::vector<va::RawPoint> points{at(f, 0.0, 5000.0, 5000.0)};  // 7 km off, then a ship northbound
+    for (int t = 10; t <= 100; t += 10) points.push_back(northbound(f, t));
+    const va::Track track = va::build_track(points, f, 60.0, options);
+    CHECK(track.counts.outliers == 1);
+    REQUIRE(track.segments.size() == 1);
+    CHECK(track.segments[0].samples.front().t == 10.0);
+    CHECK(sample_count(track) == 91);
+  }
+  SECTION("a long good track is not overturned by three wild points that agree with each other") {
+    std::vector<va::RawPoint> points;
+    for (int t = 0; t <= 100; t += 10) points.push_back(northbound(f, t));
+    for (int t = 101; t <= 103; ++t) points.push_back(at(f, t, 5.0 * t, 3000.0));  // a second transmitter
+    points.push_back(northbound(f, 110.0));
+    const va::Track track = va::build_track(points, f, 60.0, options);
+    CHECK(track.counts.outliers == 3);
+    CHECK(sample_count(track) == 111);
   }
 }

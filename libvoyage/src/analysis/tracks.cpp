@@ -135,8 +135,18 @@ std::vector<LocalPoint> clean(std::vector<RawPoint>& points, const LocalFrame& f
 
   std::vector<LocalPoint> kept;
   kept.reserve(points.size());
+  // Outliers in a row that agree with each other: when they outnumber the kept points since the
+  // last re-anchoring, it is those kept points that were wrong (a bad first fix would otherwise
+  // condemn the whole track): they become the outliers and the run is kept.
+  constexpr std::size_t kReanchorRun = 3;
+  std::vector<LocalPoint> run;
+  std::size_t anchor = 0;  // kept[anchor..] agree with each other since the last re-anchoring
+  auto speed_between = [](const LocalPoint& a, const LocalPoint& b) {
+    return std::hypot(b.north - a.north, b.east - a.east) / (b.t - a.t);
+  };
   for (const RawPoint& p : points) {
     const LocalFrame::NorthEast ne = frame.to_local(p.lat_deg, p.lon_deg);
+    const LocalPoint here{p.t, ne.north_m, ne.east_m, p.sog_mps, p.cog_rad, p.heading_rad};
     if (!kept.empty()) {
       LocalPoint& last = kept.back();
       // Against the last KEPT point: a point at the time of a dropped outlier is judged on its own.
@@ -145,13 +155,23 @@ std::vector<LocalPoint> clean(std::vector<RawPoint>& points, const LocalFrame& f
         borrow_missing(last, p);
         continue;
       }
-      const double speed = std::hypot(ne.north_m - last.north, ne.east_m - last.east) / (p.t - last.t);
-      if (speed > max_speed_mps) {
+      if (speed_between(last, here) > max_speed_mps) {
         ++counts.outliers;
+        if (!run.empty() && (p.t == run.back().t || speed_between(run.back(), here) > max_speed_mps)) run.clear();
+        run.push_back(here);
+        if (run.size() >= kReanchorRun && run.size() > kept.size() - anchor) {
+          counts.outliers += kept.size() - anchor;  // the kept tail was the outlier
+          counts.outliers -= run.size();            // and the run is not
+          kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(anchor), kept.end());
+          anchor = kept.size();
+          kept.insert(kept.end(), run.begin(), run.end());
+          run.clear();
+        }
         continue;
       }
     }
-    kept.push_back({p.t, ne.north_m, ne.east_m, p.sog_mps, p.cog_rad, p.heading_rad});
+    run.clear();
+    kept.push_back(here);
   }
   return kept;
 }
@@ -400,8 +420,15 @@ void build_own(Tracks& out, const Observations& obs, const OwnSource& own, const
 void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint32_t> own_mmsi,
                    const TrackOptions& options) {
   std::map<std::uint32_t, std::vector<RawPoint>> by_mmsi;  // ascending MMSI
-  for (const AisPosition& a : obs.ais)
-    if (!a.own_ship && a.mmsi != own_mmsi) by_mmsi[a.mmsi].push_back(raw_from(a));
+  // The own ship is --own-mmsi, else the VDO sender. With --own-mmsi naming another ship, the
+  // logging ship (the VDO sender) is one of the targets that ship met; otherwise its VDO reports,
+  // and any VDM report of its own MMSI, are the own ship and never a target.
+  const std::optional<std::uint32_t> own = own_mmsi ? own_mmsi : obs.vdo_mmsi;
+  for (const AisPosition& a : obs.ais) {
+    if (own && a.mmsi == *own) continue;
+    if (a.own_ship && !own_mmsi) continue;
+    by_mmsi[a.mmsi].push_back(raw_from(a));
+  }
   for (auto& [mmsi, points] : by_mmsi) {
     Built b = build(std::move(points), *out.frame, options.max_gap_s, options);
     if (b.track.segments.empty()) {
@@ -409,7 +436,7 @@ void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint
       continue;
     }
     b.track.mmsi = mmsi;
-    b.track.source = "AIS VDM";
+    b.track.source = obs.vdo_mmsi && mmsi == *obs.vdo_mmsi ? "AIS VDO (the logging ship)" : "AIS VDM";
     b.track.statics = statics_of(obs, mmsi);
     out.targets.push_back(std::move(b.track));
   }
