@@ -65,7 +65,8 @@ CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
       "From voyage logs to avoidance behaviour (seed 002): the own ship's and every AIS target's track on a\n"
       "common 1 s clock, encounters within 2 NM, the own ship's avoidance start and end in each, NDCPA/NTCPA\n"
       "statistics per encounter type and the ship domain per sector.\n"
-      "Writes into --out: encounters.csv, encounter_series.csv, statistics.json, report.md, tracks.geojson,\n"
+      "Writes into --out: encounters.csv, encounter_series.csv, statistics.json, report.md, own_ship.csv,\n"
+      "own_steering.csv (when the log has RSA: fit-nomoto's input), tracks.geojson,\n"
       "encounters.geojson, track.png, encounter-N.png, domain.png and replay/encounter-N.html (own ship\n"
       "fixed at the centre), all or none. Thresholds in --config's `analysis:` block (see README).\n"
       "Example: voyage analyse ../shared/corpus/voyages/vdrplayer_Hakefjord.txt --own-length-m 12 --out hakefjord");
@@ -167,6 +168,9 @@ int run_analyse(const AnalyseFlags& f) {
     for (std::size_t i = 0; i < enc.encounters.size(); ++i)
       files.emplace_back("replay/encounter-" + std::to_string(i + 1) + ".html", va::encounter_replay_html(tracks, enc, i));
   files.emplace_back("report.md", va::report_markdown(run, obs, tracks, enc, plots));
+  files.emplace_back("own_ship.csv", va::own_ship_csv(tracks, obs, to.own_max_gap_s));
+  const std::string steering = va::own_steering_csv(tracks, obs, to.own_max_gap_s);
+  if (!steering.empty()) files.emplace_back("own_steering.csv", steering);  // fit-nomoto's input
   files.emplace_back("tracks.geojson", va::tracks_geojson(tracks));
   files.emplace_back("encounters.geojson", va::encounters_geojson(tracks, enc));
   commit_outputs(f.out_dir, std::move(files), replays);

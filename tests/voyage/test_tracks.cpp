@@ -495,3 +495,36 @@ TEST_CASE("build_track: a bad first fix does not condemn the track; a late jump 
     CHECK(sample_count(track) == 111);
   }
 }
+
+TEST_CASE("build_tracks: two ships on one MMSI are reported, not merged into one zig-zag", "[tracks][bad-input]") {
+  const va::LocalFrame f(58.0, 10.0);
+  va::Observations obs;
+  obs.vdo_mmsi = 111111111u;
+  for (int t = 0; t <= 600; t += 10) {
+    va::AisPosition own;
+    own.t = t;
+    own.mmsi = 111111111u;
+    own.own_ship = true;
+    const auto o = f.to_geodetic(5.0 * t, 0.0);
+    own.lat_deg = o.lat_deg;
+    own.lon_deg = o.lon_deg;
+    obs.ais.push_back(own);
+    // 222222222 reported by two ships 20 km apart, alternately.
+    for (int which = 0; which < 2; ++which) {
+      va::AisPosition a;
+      a.t = t + 2.0 + 3.0 * which;
+      a.mmsi = 222222222u;
+      const auto p = f.to_geodetic(1000.0 + 4.0 * t, which ? 20000.0 : 500.0);
+      a.lat_deg = p.lat_deg;
+      a.lon_deg = p.lon_deg;
+      obs.ais.push_back(a);
+    }
+  }
+  const va::Tracks tracks = va::build_tracks(obs, std::nullopt, va::TrackOptions{});
+  REQUIRE(tracks.targets.size() == 1);
+  CHECK(tracks.targets[0].counts.outliers == 61);  // every report of the second ship
+  CHECK(some_note_has(tracks, "two ships on one MMSI"));
+  // What is kept is the first ship's straight track: east stays at 500 m.
+  for (const auto& seg : tracks.targets[0].segments)
+    for (const auto& smp : seg.samples) CHECK(smp.east_m == Approx(500.0).margin(1e-3));
+}

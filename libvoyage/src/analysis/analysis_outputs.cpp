@@ -1,7 +1,9 @@
 #include "voyage/analysis/analysis_outputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -442,6 +444,104 @@ std::string encounter_replay_html(const Tracks& t, const EncounterResult& r, std
   colav::ReplayOptions opt;
   opt.view = colav::ReplayView::own_centred;
   return colav::replay_html(rp, opt);
+}
+
+namespace {
+
+// (t, value) pairs sorted by time, for interpolation onto the clock.
+using Series = std::vector<std::pair<double, double>>;
+
+template <class Obs, class Get>
+Series series_of(const std::vector<Obs>& v, Get get) {
+  Series s;
+  s.reserve(v.size());
+  for (const Obs& o : v) s.emplace_back(o.t, get(o));
+  std::stable_sort(s.begin(), s.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return s;
+}
+
+// Linear between the observations either side of t when they are at most max_gap_s apart; the
+// observation itself at an exact time; NaN otherwise (no value is invented across a gap).
+double value_at(const Series& s, double t, double max_gap_s) {
+  auto it = std::lower_bound(s.begin(), s.end(), t, [](const auto& p, double x) { return p.first < x; });
+  if (it != s.end() && it->first == t) return it->second;
+  if (it == s.begin() || it == s.end()) return kNaN;
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  if (b.first - a.first > max_gap_s) return kNaN;
+  return a.second + (b.second - a.second) * (t - a.first) / (b.first - a.first);
+}
+
+struct OwnRow {
+  const TrackSample* s;
+  double r_radps, delta_rad, stw_mps;
+};
+
+// The own ticks in time order with r, delta and STW placed on them.
+std::vector<OwnRow> own_rows(const Tracks& t, const Observations& obs, double max_gap_s) {
+  const Series rot = series_of(obs.rates, [](const RateObs& o) { return o.rot_radps; });
+  const Series rsa = series_of(obs.rudders, [](const RudderObs& o) { return o.rudder_rad; });
+  const Series stw = series_of(obs.speeds, [](const SpeedObs& o) { return o.stw_mps; });
+  std::vector<OwnRow> rows;
+  for (const TrackSegment& seg : t.own.segments) {
+    const auto& x = seg.samples;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      double r = rot.empty() ? kNaN : value_at(rot, x[k].t, max_gap_s);
+      if (rot.empty() && k > 0 && k + 1 < x.size() && std::isfinite(x[k - 1].heading_rad) && std::isfinite(x[k + 1].heading_rad))
+        r = std::remainder(x[k + 1].heading_rad - x[k - 1].heading_rad, 2.0 * std::numbers::pi) / (x[k + 1].t - x[k - 1].t);
+      rows.push_back({&x[k], r, value_at(rsa, x[k].t, max_gap_s), value_at(stw, x[k].t, max_gap_s)});
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string own_ship_csv(const Tracks& t, const Observations& obs, double max_gap_s) {
+  std::ostringstream o;
+  o << "t_s,t_utc,north_m,east_m,sog_mps,cog_deg,heading_deg,r_degps,delta_deg,stw_mps\n";
+  const std::vector<OwnRow> rows = own_rows(t, obs, max_gap_s);
+  if (rows.empty()) return o.str();
+  const double t0 = rows.front().s->t;
+  for (const OwnRow& r : rows)
+    o << num(r.s->t - t0) << ',' << iso_utc(r.s->t) << ',' << num(r.s->north_m) << ',' << num(r.s->east_m) << ','
+      << num(r.s->sog_mps) << ',' << num(r.s->cog_rad * kDeg) << ',' << num(r.s->heading_rad * kDeg) << ','
+      << num(r.r_radps * kDeg) << ',' << num(r.delta_rad * kDeg) << ',' << num(r.stw_mps) << '\n';
+  return o.str();
+}
+
+std::string own_steering_csv(const Tracks& t, const Observations& obs, double max_gap_s) {
+  if (obs.rudders.empty()) return {};
+  const std::vector<OwnRow> rows = own_rows(t, obs, max_gap_s);
+  auto usable = [](const OwnRow& r) {
+    return std::isfinite(r.delta_rad) && std::isfinite(r.r_radps) && std::isfinite(r.s->heading_rad);
+  };
+  // The clock's step: the smallest spacing of consecutive ticks (segments are further apart).
+  double step = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < rows.size(); ++k) step = std::min(step, rows[k].s->t - rows[k - 1].s->t);
+  std::size_t best_from = 0, best_len = 0;
+  for (std::size_t i = 0; i < rows.size();) {
+    if (!usable(rows[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < rows.size() && usable(rows[j]) && rows[j].s->t - rows[j - 1].s->t <= 1.5 * step) ++j;
+    if (j - i > best_len) {
+      best_from = i;
+      best_len = j - i;
+    }
+    i = j;
+  }
+  if (best_len < 2) return {};
+  std::ostringstream o;
+  o << "t_s,delta_deg,r_degps,psi_deg\n";
+  const double t0 = rows[best_from].s->t;
+  for (std::size_t k = best_from; k < best_from + best_len; ++k) {
+    const OwnRow& r = rows[k];
+    o << num(r.s->t - t0) << ',' << num(r.delta_rad * kDeg) << ',' << num(r.r_radps * kDeg) << ',' << num(r.s->heading_rad * kDeg) << '\n';
+  }
+  return o.str();
 }
 
 }  // namespace voyage::analysis

@@ -435,6 +435,12 @@ void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint
       out.notes.push_back("target MMSI " + std::to_string(mmsi) + " dropped, no sample on the clock: " + counts_text(b));
       continue;
     }
+    // Many reports that cannot be reached at sea speed: two transmitters on one MMSI, or a bad GPS.
+    if (b.track.counts.outliers >= 5 && 10 * b.track.counts.outliers >= b.track.counts.raw)
+      out.notes.push_back("target MMSI " + std::to_string(mmsi) + ": " + std::to_string(b.track.counts.outliers) + " of " +
+                          std::to_string(b.track.counts.raw) +
+                          " reports dropped as outliers (positions out of reach at sea speed): two ships on one MMSI, "
+                          "or bad positions; the track keeps the consistent part");
     b.track.mmsi = mmsi;
     b.track.source = obs.vdo_mmsi && mmsi == *obs.vdo_mmsi ? "AIS VDO (the logging ship)" : "AIS VDM";
     b.track.statics = statics_of(obs, mmsi);

@@ -25,6 +25,16 @@ std::string encounters_csv(const EncounterResult& r);
 // dcpa_m, ndcpa, ntcpa, class.
 std::string encounter_series_csv(const EncounterResult& r);
 
+// The own ship on the common clock: t_s (from its first tick), t_utc, north_m, east_m, sog_mps,
+// cog_deg, heading_deg, r_degps, delta_deg, stw_mps. r from ROT when the log has it (r_source
+// "ROT"), else the heading differenced over the ticks either side ("heading"); delta from RSA;
+// ROT, RSA and STW interpolated linearly between observations at most max_gap_s apart, else NaN.
+std::string own_ship_csv(const Tracks& t, const Observations& obs, double max_gap_s);
+
+// What fit-nomoto reads (t_s, delta_deg, r_degps, psi_deg): the longest run of consecutive own
+// ticks with a rudder (RSA), a yaw rate and a heading; empty when the log has no rudder angle.
+std::string own_steering_csv(const Tracks& t, const Observations& obs, double max_gap_s);
+
 // The tracks as GeoJSON: one LineString feature per segment with mmsi, own, name, start_utc,
 // end_utc, samples; [lon, lat] in WGS84 (RFC 7946). Empty FeatureCollection without a frame.
 std::string tracks_geojson(const Tracks& t);
