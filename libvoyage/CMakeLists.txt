@@ -30,7 +30,8 @@ add_library(guidance_voyage_analysis STATIC
   src/analysis/observations.cpp
   src/analysis/tracks.cpp
   src/analysis/encounters.cpp
-  src/analysis/analysis_outputs.cpp)
+  src/analysis/analysis_outputs.cpp
+  src/synth/vdr_writer.cpp)
 add_library(guidance::voyage_analysis ALIAS guidance_voyage_analysis)
 target_include_directories(guidance_voyage_analysis PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(guidance_voyage_analysis

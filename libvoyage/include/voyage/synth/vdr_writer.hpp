@@ -15,11 +15,11 @@
 //   own ship         !AIVDO type 1 every vdo_interval_s (from the first sample), when own_mmsi != 0
 //   per target sample !AIVDM type 1 (the caller gives the samples at their report times)
 //   per static       !AIVDM type 5 (two fragments) every static_interval_s, the statics staggered
-//                    evenly over the interval from the earliest sample time
+//                    evenly over the interval from the earliest sample time, each at least once
 //
-// Resolutions (what decode(write(run)) gives back; the tests check each):
+// Resolutions (what decode(write(run)) gives back, within half a unit):
 //   ZDA / GGA time   0.01 s (hhmmss.ss)          GGA lat / lon   1e-6 minute (1/6e7 deg, ~2 mm)
-//   VTG COG          0.1 deg   VTG SOG 0.01 kn   HDT heading     0.01 deg
+//   VTG COG          0.1 deg, SOG 0.01 kn and 0.01 km/h           HDT heading 0.01 deg
 //   ROT              0.1 deg/min                 RSA rudder      0.1 deg (starboard, + = starboard)
 //   VBW STW          0.01 kn (longitudinal)
 //   AIS type 1       lat / lon 1/600000 deg (1/10000 minute), SOG 0.1 kn (1023 n/a, 102.2 kn and
@@ -39,10 +39,11 @@
 //
 // Noise (own ship's sensors only: GGA and HDT; the AIS reports are sent as given, add target noise
 // to the samples), dropouts and corrupted lines are drawn from two SplitMix64 streams seeded from
-// `seed` (one for noise, one for line faults), with hand-written uniform and normal variates, so
-// the same seed gives the same log byte for byte on any standard library, and switching faults on
-// or off does not change the noise. A corrupted line has one character of its data fields replaced
-// by another (a transmission error), so its checksum no longer matches and the decoder rejects it
+// `seed` (one for noise, one for line faults), with the uniform and normal variates written here
+// rather than <random>'s distributions (whose algorithms differ between standard libraries): the
+// same seed gives the same log byte for byte, and switching faults on or off does not change the
+// noise. A corrupted line has one character of its data fields replaced by another letter or digit
+// (a transmission error), so its checksum no longer matches and the decoder rejects it
 // (bad_checksum). A fragment of a two-fragment message whose other fragment was dropped or corrupted
 // is also rejected by the decoder (orphan_fragment or incomplete_message): SynthSummary counts those
 // as `orphaned`, so that decoding the log gives
