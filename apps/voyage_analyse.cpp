@@ -11,7 +11,9 @@
 #include "guidance/config.hpp"
 #include "guidance/version.hpp"
 #include "gnuplot.hpp"
+#include "exit_codes.hpp"
 #include "input_files.hpp"
+#include "voyage_store.hpp"
 #include "output_files.hpp"
 #include "voyage/analysis/analysis_outputs.hpp"
 #include "voyage/voyage_decoder.hpp"
@@ -70,7 +72,8 @@ CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
       "encounters.geojson, track.png, encounter-N.png, domain.png and replay/encounter-N.html (own ship\n"
       "fixed at the centre), all or none. Thresholds in --config's `analysis:` block (see README).\n"
       "Example: voyage analyse ../shared/corpus/voyages/vdrplayer_Hakefjord.txt --own-length-m 12 --out hakefjord");
-  a->add_option("logs", f.logs, "input logs of one voyage, in time order ('-' for standard input)")->required();
+  a->add_option("logs", f.logs, "input logs of one voyage, in time order ('-' for standard input)");
+  a->add_option("--sqlite", f.sqlite, "read the observations from this database (written by voyage decode --sqlite) instead of logs");
   a->add_option("--own-mmsi", f.own_mmsi, "the own ship's MMSI (default: the VDO sender)")->check(CLI::Range(1u, 999999999u));
   a->add_option("--own-length-m", f.own_length_m, "the own ship's length L [m] (default: its AIS static data)")
       ->check(CLI::Range(1.0, 500.0));
@@ -87,7 +90,9 @@ int run_analyse(const AnalyseFlags& f) {
   va::EncounterOptions eo;
   if (!f.config.empty()) apply_config(f.config, to, eo);
   if (f.own_length_m) eo.own_length_m = *f.own_length_m;
+  if (f.logs.empty() == f.sqlite.empty()) throw UsageError("logs", "give the logs, or --sqlite FILE, not both and not neither");
   for (const std::string& l : f.logs) check_readable(l);
+  if (!f.sqlite.empty()) check_readable(f.sqlite);
   check_out_dir(f.out_dir);
   if (!f.no_plots) require_gnuplot("voyage analyse's PNGs (use --no-plots to skip them)");
 
@@ -105,11 +110,11 @@ int run_analyse(const AnalyseFlags& f) {
     }
     decoder.finish();
   }
-  const va::Observations obs = collector.take();
+  const va::Observations obs = f.sqlite.empty() ? collector.take() : load_store(f.sqlite);
   const va::Tracks tracks = va::build_tracks(obs, f.own_mmsi, to);
 
   va::AnalysisRun run;
-  run.logs = f.logs;
+  run.logs = f.sqlite.empty() ? f.logs : std::vector<std::string>{"sqlite:" + f.sqlite};
   run.version = kVersion;
   run.track_options = to;
   run.encounter_options = eo;

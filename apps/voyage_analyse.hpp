@@ -13,6 +13,7 @@ namespace guidance::apps {
 
 struct AnalyseFlags {
   std::vector<std::string> logs;          // input logs of one voyage, read in order onto one clock
+  std::string sqlite;                     // or: read the observations from this database (voyage decode --sqlite)
   std::optional<std::uint32_t> own_mmsi;  // the own ship; default: the VDO sender
   std::optional<double> own_length_m;     // L_own; default: the own ship's AIS static length
   std::string config;                     // YAML with an `analysis:` block (thresholds); empty = defaults

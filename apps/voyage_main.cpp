@@ -23,6 +23,8 @@
 #include "output_files.hpp"
 #include "run_guarded.hpp"
 #include "voyage_analyse.hpp"
+#include "voyage_store.hpp"
+#include "voyage_synth.hpp"
 
 using namespace guidance;
 using namespace voyage;
@@ -33,7 +35,7 @@ namespace {
 
 struct DecodeFlags {
   std::vector<std::string> files;
-  std::string jsonl, rejects, summary_json;
+  std::string jsonl, rejects, summary_json, sqlite;
   bool strict = false, quiet = false;
   std::uint64_t timeout_lines = 50;
 };
@@ -164,7 +166,8 @@ void print_summary(const std::string& file, const DecodeSummary& s, bool interru
 int run_decode(const DecodeFlags& f) {
   // Inputs first (a missing input leaves no output behind), then every output is created.
   for (const std::string& file : f.files) check_readable(file);
-  apps::OutputFile out(f.jsonl.empty() ? "-" : f.jsonl);
+  // With --sqlite and no --jsonl the records go to the database only.
+  apps::OutputFile out(f.jsonl.empty() ? (f.sqlite.empty() ? "-" : "/dev/null") : f.jsonl);
   std::optional<apps::OutputFile> rej, sum;
   if (!f.rejects.empty()) rej.emplace(f.rejects);
   if (!f.summary_json.empty()) sum.emplace(f.summary_json);
@@ -199,6 +202,11 @@ int run_decode(const DecodeFlags& f) {
     rejected += s.rejected();
     if (!f.quiet) print_summary(file, s, interrupted);
     if (sum) sum->write(summary_json(file, s, interrupted) + "\n");
+    // An interrupted log is not stored: its partial content would block the whole one later.
+    if (!f.sqlite.empty() && !interrupted) {
+      const std::string verdict = apps::store_log(f.sqlite, file, data, o);
+      if (!f.quiet) std::cerr << "  sqlite: " << verdict << "\n";
+    }
   }
   std::signal(SIGINT, SIG_DFL);
   out.commit();
@@ -311,6 +319,9 @@ int main(int argc, char** argv) {
                      "drop a multi-fragment AIS message when its next fragment has not come within this many lines\nafter the previous one")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  decode->add_option("--sqlite", f.sqlite,
+                     "also store each log's observations and rejects in this SQLite database (created if absent; one\n"
+                     "transaction per log; a log already stored, by content, is skipped); without --jsonl, no JSON lines");
   decode->add_flag("--quiet", f.quiet, "no summary on stderr (errors are still printed)");
   BenchFlags b;
   CLI::App* bench = app.add_subcommand("bench",
@@ -321,8 +332,11 @@ int main(int argc, char** argv) {
   bench->add_option("--json", b.json, "write the JSON here instead of standard output");
   apps::AnalyseFlags an;
   CLI::App* analyse = apps::add_analyse_command(app, an);
+  apps::SynthFlags sy;
+  CLI::App* synth = apps::add_synth_command(app, sy);
   CLI11_PARSE(app, argc, argv);
   if (*analyse) return apps::run_guarded("voyage", [&] { return apps::run_analyse(an); });
+  if (*synth) return apps::run_guarded("voyage", [&] { return apps::run_synth(sy); });
   if (*bench) return apps::run_guarded("voyage", [&] { return run_bench(b); });
   return apps::run_guarded("voyage", [&] { return run_decode(f); });
 }

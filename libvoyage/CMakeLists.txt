@@ -25,17 +25,20 @@ install(DIRECTORY include/voyage DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_M
 # avoidance manoeuvre in each, NDCPA/NTCPA statistics and the outputs of `voyage analyse`. Apart
 # from the decoders, so that the fuzz build still compiles those alone.
 find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
+# SQLite (Debian libsqlite3-dev) for `voyage decode --sqlite`: transactions and indices we would not write.
+find_package(SQLite3 REQUIRED)
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 add_library(guidance_voyage_analysis STATIC
   src/analysis/observations.cpp
   src/analysis/tracks.cpp
   src/analysis/encounters.cpp
   src/analysis/analysis_outputs.cpp
-  src/synth/vdr_writer.cpp)
+  src/synth/vdr_writer.cpp
+  src/store/observation_store.cpp)
 add_library(guidance::voyage_analysis ALIAS guidance_voyage_analysis)
 target_include_directories(guidance_voyage_analysis PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(guidance_voyage_analysis
-  PUBLIC guidance::voyage guidance::colav nlohmann_json::nlohmann_json
+  PUBLIC guidance::voyage guidance::colav nlohmann_json::nlohmann_json SQLite::SQLite3
   PRIVATE ${GEOGRAPHICLIB_LIBRARY})
 target_compile_options(guidance_voyage_analysis PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(guidance_voyage_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME voyage_analysis)

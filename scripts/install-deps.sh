@@ -15,6 +15,7 @@ packages=(
   libyaml-cpp-dev        # yaml-cpp 0.7
   nlohmann-json3-dev     # nlohmann-json 3.11
   libgeographiclib-dev   # GeographicLib 2.1: WGS84 to a local tangent plane for voyage tracks
+  libsqlite3-dev         # SQLite 3.40: voyage decode --sqlite, voyage analyse --sqlite
   gnuplot-nox            # plots from committed scripts
   libomp-dev             # OpenMP runtime for clang builds (GCC brings libgomp)
   clang                  # the fuzz build (libFuzzer is clang's)

@@ -67,6 +67,8 @@ if(GUIDANCE_BUILD_APPS)
   add_test(NAME cli.voyage-analyse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/voyage_analyse_cli_test.sh $<TARGET_FILE:voyage>
     ${PROJECT_SOURCE_DIR}/../shared/corpus)
   set_tests_properties(cli.voyage-analyse PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME cli.voyage-synth COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/voyage_synth_cli_test.sh $<TARGET_FILE:sim-los>
+    $<TARGET_FILE:voyage> $<TARGET_FILE:fit-nomoto>)
   add_test(NAME cli.fit-nomoto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_nomoto_cli_test.sh
     $<TARGET_FILE:fit-nomoto> $<TARGET_FILE:sim-los>)
   add_test(NAME cli.maneuver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/maneuver_cli_test.sh $<TARGET_FILE:maneuver>)

@@ -50,6 +50,20 @@ if command -v gnuplot >/dev/null 2>&1; then
   check "report.md shows the plots" grep -q '!\[track.png\](track.png)' p/report.md
 fi
 
+# The database: decode --sqlite stores a log once, analyse --sqlite finds what the log gives.
+run 0 decode "$hk" --sqlite v.db
+check "decode --sqlite stores the log" grep -q "stored in v.db as file 1" err.txt
+check "decode --sqlite without --jsonl writes no JSON lines" [ ! -s out.txt ]
+run 0 decode "$hk" --sqlite v.db
+check "the same log again is not stored twice" grep -q "not stored again" err.txt
+run 0 analyse --sqlite v.db --out s --no-plots --no-replay --quiet
+check "analyse --sqlite gives the encounters the log gives" cmp -s a/encounters.csv s/encounters.csv
+check "analyse --sqlite names its source" pyc s/statistics.json "d['logs'] == ['sqlite:v.db']"
+run 3 analyse --sqlite "$hk" --out s2 --no-plots
+check "a text file is not taken for a database" grep -q "sqlite" err.txt
+run 105 analyse --out s3 --no-plots
+check "neither logs nor --sqlite: named" grep -q "logs" err.txt
+
 # A log with no own-ship position: a report that says so, not a crash.
 run 0 analyse "$corpus/openrvdas_NBP1406_gyr1-2014-08-01.log" --out g --no-plots
 check "no own position: a warning" grep -q "no own-ship position" err.txt

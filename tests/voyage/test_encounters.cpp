@@ -184,14 +184,15 @@ TEST_CASE("A 30 deg turn to starboard at 1 deg/s and back is an avoidance with s
     REQUIRE(e.start.has_value());
     REQUIRE(e.end.has_value());
     // Fast steps from k = 101; 10 deg (min_change_deg) from the heading held at k = 100 is reached
-    // at k = 110, after a hold of 10 s (> start_hold_s).
-    CHECK(std::abs(e.start->t - (kT0 + 110.0)) <= kStep);
+    // at k = 110, after a hold of 10 s (> start_hold_s): the rule fires there, and the start is
+    // where the turn began, k = 100.
+    CHECK(std::abs(e.start->t - (kT0 + 100.0)) <= kStep);
     // On the way back the heading is 5 deg off at k = 185 and stays within 5 deg to the end.
     CHECK(std::abs(e.end->t - (kT0 + 185.0)) <= kStep);
     CHECK(e.start->tcpa_s > 0.0);
     CHECK(e.start_reason.find("starboard") != std::string::npos);
     CHECK(e.start_reason.find("1.0 deg/s") != std::string::npos);
-    CHECK(e.start_reason.find("threshold 0.5 deg/s for 5 s") != std::string::npos);
+    CHECK(e.start_reason.find("threshold 0.5 deg/s for 5 s, 10 deg") != std::string::npos);
     CHECK(e.end_reason.find("within 5 deg") != std::string::npos);
     CHECK(e.end_reason.find("last tick") == std::string::npos);
     // The figures are the series' at those ticks.
@@ -492,7 +493,7 @@ TEST_CASE("Yaw in waves is not a turn once the heading is smoothed; a real turn 
   const EncounterResult r_turn = find_encounters(crossing_with_turn(HeadingSource::heading_and_cog), smooth, kStep);
   REQUIRE(r_turn.encounters.size() == 1);
   REQUIRE(r_turn.encounters[0].avoided);
-  CHECK(std::abs(r_turn.encounters[0].start->t - (kT0 + 110.0)) <= 8.0);
+  CHECK(std::abs(r_turn.encounters[0].start->t - (kT0 + 100.0)) <= 8.0);
 }
 
 TEST_CASE("A turn is not an avoidance of a target passing beyond risk_dcpa_m", "[encounters]") {

@@ -193,7 +193,8 @@ double turn_deg(double from_rad, double to_rad) { return colav::rad_to_deg(colav
 
 struct TurnStart {
   std::size_t tick = 0;       // where the rule fires
-  std::size_t hold_from = 0;  // the tick before the first fast step: the heading held before the turn
+  std::size_t hold_from = 0;  // where the turn began: before the first fast step, walked back over the
+                              // slower start of the same turn; its heading is the one held before
   double turned_deg = 0.0;    // signed, from the heading held before
   double held_s = 0.0;        // from hold_from to tick
 };
@@ -225,8 +226,17 @@ std::optional<TurnStart> find_turn_start(const Run& run, const EncounterOptions&
     const double held = s[i].t - s[hold_from].t;
     if (held + kTimeSlackS >= o.start_hold_s && std::abs(turned) + kAngleSlackDeg >= o.min_change_deg &&
         s[i].tcpa_s > 0.0 &&  // false for NaN: no relative motion, nothing approaches
-        s[i].dcpa_m <= o.risk_dcpa_m)  // a target that passes far off is not what the turn avoids
-      return TurnStart{i, hold_from, turned, held};
+        s[i].dcpa_m <= o.risk_dcpa_m) {  // a target that passes far off is not what the turn avoids
+      // The turn began before the rate passed the threshold: walk back while the heading was
+      // already moving the same way at a fifth of it (the ship's yaw builds up over seconds).
+      std::size_t onset = hold_from;
+      while (onset > 0) {
+        const double r = turn_deg(h[onset - 1], h[onset]) / (s[onset].t - s[onset - 1].t);
+        if (!(r * direction > o.start_rate_degps / 5.0)) break;
+        --onset;
+      }
+      return TurnStart{i, onset, turned + turn_deg(h[onset], h[hold_from]), s[i].t - s[onset].t};
+    }
   }
   return std::nullopt;
 }
@@ -257,8 +267,9 @@ std::optional<TurnEnd> find_turn_end(const Run& run, std::size_t start, double o
 std::string start_reason(const TurnStart& ts, const EncounterOptions& o) {
   const double rate = ts.held_s > 0.0 ? std::abs(ts.turned_deg) / ts.held_s : kNaN;
   return "heading turned " + one_decimal(std::abs(ts.turned_deg)) + " deg to " +
-         (ts.turned_deg > 0.0 ? "starboard" : "port") + " at " + one_decimal(rate) + " deg/s (threshold " +
-         number(o.start_rate_degps) + " deg/s for " + number(o.start_hold_s) + " s)";
+         (ts.turned_deg > 0.0 ? "starboard" : "port") + " in " + one_decimal(ts.held_s) + " s from here, at " + one_decimal(rate) +
+         " deg/s (threshold " + number(o.start_rate_degps) + " deg/s for " + number(o.start_hold_s) + " s, " +
+         number(o.min_change_deg) + " deg)";
 }
 
 std::string end_reason(const std::optional<TurnEnd>& te, double original_rad, const EncounterOptions& o) {
@@ -296,7 +307,9 @@ void detect_avoidance(const Run& raw, const EncounterOptions& o, double step_s, 
   const double original = run.own_heading_rad[ts->hold_from];
   const auto te = find_turn_end(run, ts->tick, original, o);
   e.avoided = true;
-  e.start = run.series[ts->tick];
+  // The start is where the turn began (the first tick of the fast run), not where the rule was
+  // satisfied: the rule confirms a turn that was already under way.
+  e.start = run.series[ts->hold_from];
   e.end = run.series[te ? te->tick : run.series.size() - 1];
   e.start_reason = start_reason(*ts, o);
   e.end_reason = end_reason(te, original, o);

@@ -8,10 +8,13 @@
 // TCPA = -(r.v)/|v|^2 and DCPA = |r + TCPA v| (seed 002 prints |v| without the square; that is not
 // a time), and the Tam & Bucknall class (libcolav).
 //
-// Avoidance start: the first tick of the encounter, with the target approaching (TCPA > 0), at which
-// the own heading (course over ground when there is no heading) has turned at more than
-// start_rate_degps for start_hold_s in a row, in one direction, and the turn then reaches
-// min_change_deg from the heading held before it (the heading at the first tick of the hold).
+// Avoidance start: where a turn begins that the rule then confirms: the own heading (course over
+// ground when there is no heading) turns at more than start_rate_degps for start_hold_s in a row,
+// in one direction, and reaches min_change_deg from the heading held before it, with the target
+// approaching (TCPA > 0) at the tick that confirms it. The start is where that turn began: before
+// its first fast step, back over the ticks where the heading already moved the same way at more
+// than a fifth of start_rate_degps (a ship's yaw rate builds up); the heading there is the
+// original heading.
 // Avoidance end: the first tick after the start at which the heading is back within
 // end_tolerance_deg of that original heading and stays so for end_hold_s; an avoidance that never
 // ends within the encounter ends at its last tick (end_reason says so). An encounter without such a
