@@ -117,33 +117,43 @@ std::string encounter_series_csv(const EncounterResult& r) {
   return o.str();
 }
 
+// A JSON string (names are from AIS: six-bit text, but escape anyway).
+std::string json_string(const std::string& v) { return nlohmann::json(v).dump(); }
+
 std::string tracks_geojson(const Tracks& t) {
-  nlohmann::json features = nlohmann::json::array();
+  // Written by hand, not through a JSON tree: a day of 500 targets is millions of vertices.
+  std::string o = "{\"type\": \"FeatureCollection\", \"features\": [";
+  bool first_feature = true;
   if (t.frame) {
+    char buf[64];
     auto add = [&](const Track& tr) {
+      // The own track at every tick; a target's at most one vertex per 10 s (and its last): a
+      // chart needs no more, and the file stays in proportion to the voyage, not to the clock.
+      const std::size_t every = tr.own ? 1 : 10;
       for (const TrackSegment& s : tr.segments) {
         if (s.samples.size() < 2) continue;  // a LineString needs two positions
-        nlohmann::json coords = nlohmann::json::array();
-        for (const TrackSample& x : s.samples) {
+        o += first_feature ? "\n" : ",\n";
+        first_feature = false;
+        o += "{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": [";
+        for (std::size_t k = 0; k < s.samples.size(); k += every) {
+          const std::size_t idx = (k + every >= s.samples.size()) ? s.samples.size() - 1 : k;
+          const TrackSample& x = s.samples[idx];
           const LocalFrame::LatLon g = t.frame->to_geodetic(x.north_m, x.east_m);
-          coords.push_back({g.lon_deg, g.lat_deg});
+          std::snprintf(buf, sizeof buf, "%s[%.7f, %.7f]", k ? ", " : "", g.lon_deg, g.lat_deg);
+          o += buf;
+          if (idx == s.samples.size() - 1) break;
         }
-        features.push_back({{"type", "Feature"},
-                            {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
-                            {"properties",
-                             {{"mmsi", tr.mmsi},
-                              {"own", tr.own},
-                              {"name", name_of(tr)},
-                              {"source", tr.source},
-                              {"start_utc", iso_utc(s.samples.front().t)},
-                              {"end_utc", iso_utc(s.samples.back().t)},
-                              {"samples", s.samples.size()}}}});
+        o += "]}, \"properties\": {\"mmsi\": " + std::to_string(tr.mmsi) + ", \"own\": " + (tr.own ? "true" : "false") +
+             ", \"name\": " + json_string(name_of(tr)) + ", \"source\": " + json_string(tr.source) + ", \"start_utc\": \"" +
+             iso_utc(s.samples.front().t) + "\", \"end_utc\": \"" + iso_utc(s.samples.back().t) +
+             "\", \"samples\": " + std::to_string(s.samples.size()) + "}}";
       }
     };
     add(t.own);
     for (const Track& tr : t.targets) add(tr);
   }
-  return nlohmann::json({{"type", "FeatureCollection"}, {"features", features}}).dump(1) + "\n";
+  o += "\n]}\n";
+  return o;
 }
 
 std::string encounters_geojson(const Tracks& t, const EncounterResult& r) {

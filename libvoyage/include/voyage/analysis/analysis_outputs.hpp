@@ -36,7 +36,8 @@ std::string own_ship_csv(const Tracks& t, const Observations& obs, double max_ga
 std::string own_steering_csv(const Tracks& t, const Observations& obs, double max_gap_s);
 
 // The tracks as GeoJSON: one LineString feature per segment with mmsi, own, name, start_utc,
-// end_utc, samples; [lon, lat] in WGS84 (RFC 7946). Empty FeatureCollection without a frame.
+// end_utc, samples (ticks on the clock); [lon, lat] in WGS84 (RFC 7946), 7 decimals. The own track
+// has a vertex per tick, a target's one per 10 ticks and its last. Empty without a frame.
 std::string tracks_geojson(const Tracks& t);
 
 // One Point per encounter at the target's position at the closest approach, with the encounter's
