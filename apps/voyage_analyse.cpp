@@ -101,14 +101,7 @@ int run_analyse(const AnalyseFlags& f) {
     const std::string data = read_all(l);
     collector.begin_file();
     voyage::VoyageDecoder decoder(collector);
-    std::size_t pos = 0;
-    while (pos < data.size()) {
-      std::size_t nl = data.find('\n', pos);
-      if (nl == std::string::npos) nl = data.size();
-      decoder.feed(std::string_view(data).substr(pos, nl - pos));
-      pos = nl + 1;
-    }
-    decoder.finish();
+    voyage::feed_text(decoder, data);
   }
   const va::Observations obs = f.sqlite.empty() ? collector.take() : load_store(f.sqlite);
   const va::Tracks tracks = va::build_tracks(obs, f.own_mmsi, to);

@@ -27,14 +27,7 @@ std::string store_log(const std::string& sqlite_path, const std::string& name, s
   sink.begin_file();
   {
     voyage::VoyageDecoder decoder(sink, options);
-    std::size_t pos = 0;
-    while (pos < content.size()) {
-      std::size_t nl = content.find('\n', pos);
-      if (nl == std::string_view::npos) nl = content.size();
-      decoder.feed(content.substr(pos, nl - pos));
-      pos = nl + 1;
-    }
-    decoder.finish();
+    voyage::feed_text(decoder, content);
   }
   try {
     vst::ObservationStore store(sqlite_path);

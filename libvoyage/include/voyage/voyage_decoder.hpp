@@ -166,4 +166,16 @@ private:
   DecodeSummary summary_;
 };
 
+// Feeds a whole text (a log in memory) line by line, then finish(): what every reader of a file does.
+inline void feed_text(VoyageDecoder& decoder, std::string_view text) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t nl = text.find('\n', pos);
+    if (nl == std::string_view::npos) nl = text.size();
+    decoder.feed(text.substr(pos, nl - pos));
+    pos = nl + 1;
+  }
+  decoder.finish();
+}
+
 }  // namespace voyage

@@ -9,6 +9,8 @@
 // would have given an observation but has no time is `no_time`.
 #include "voyage/analysis/observations.hpp"
 
+#include "../civil_days.hpp"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -32,36 +34,9 @@ constexpr double kHalfDay = 43200.0;
 constexpr double kEarliestTag = 315532800.0;   // 1980-01-01T00:00:00Z
 constexpr double kLatestTag = 4102444800.0;    // 2100-01-01T00:00:00Z
 
-// ---------------------------------------------------------------------------------------------
-// Civil calendar <-> days since 1970-01-01 (H. Hinnant's algorithms, proleptic Gregorian): no
-// timegm (not standard), no mktime (local time zone), no locale.
-
-constexpr std::int64_t days_from_civil(std::int64_t y, unsigned m, unsigned d) {
-  y -= m <= 2;
-  const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const auto yoe = static_cast<unsigned>(y - era * 400);
-  const unsigned doy = (153 * (m > 2 ? m - 3 : m + 9) + 2) / 5 + d - 1;
-  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
-}
-
-struct CivilDate {
-  std::int64_t y;
-  unsigned m, d;
-};
-
-constexpr CivilDate civil_from_days(std::int64_t z) {
-  z += 719468;
-  const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-  const auto doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  const unsigned d = doy - (153 * mp + 2) / 5 + 1;
-  const unsigned m = mp < 10 ? mp + 3 : mp - 9;
-  return {static_cast<std::int64_t>(yoe) + era * 400 + (m <= 2), m, d};
-}
-
+using detail::CivilDate;
+using detail::civil_from_days;
+using detail::days_from_civil;
 static_assert(days_from_civil(1970, 1, 1) == 0);
 static_assert(days_from_civil(2000, 3, 1) == 11017);
 static_assert(civil_from_days(11017).y == 2000 && civil_from_days(11017).m == 3);

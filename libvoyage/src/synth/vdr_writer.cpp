@@ -3,6 +3,8 @@
 // value never prints as "-0.0" or "360.00"), then the line faults applied per sentence.
 #include "voyage/synth/vdr_writer.hpp"
 
+#include "../civil_days.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -92,23 +94,8 @@ std::int64_t direction_units(double deg, int decimals) {
 // Floor division: times before 1970 still land on the right day and second.
 std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
 
-struct Civil {
-  std::int64_t y;
-  unsigned m, d;
-};
-
-// Days since 1970-01-01 -> proleptic Gregorian date (H. Hinnant's algorithm, as observations.cpp).
-Civil civil_from_days(std::int64_t z) {
-  z += 719468;
-  const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-  const auto doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  const unsigned d = doy - (153 * mp + 2) / 5 + 1;
-  const unsigned m = mp < 10 ? mp + 3 : mp - 9;
-  return {static_cast<std::int64_t>(yoe) + era * 400 + (m <= 2), m, d};
-}
+using Civil = detail::CivilDate;  // days since 1970-01-01 -> date: ../civil_days.hpp
+using detail::civil_from_days;
 
 constexpr std::int64_t kCentisPerDay = 8640000;
 
