@@ -19,16 +19,16 @@ if [ "${1:-}" != "--fast" ]; then
   # -g1: line tables only, enough for file:line in a sanitizer report; full -g took 2.4 times as long.
   cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DGUIDANCE_SANITIZE=ON >/dev/null
-  # What reads untrusted input and what indexes memory by hand: the NMEA/AIS decoders (voyage tests,
-  # the voyage program's CLI test, then libFuzzer below), the YAML config parser, the route and the
-  # SIMD batch kernels and lane math (a reduced unit-test binary: tests/CMakeLists.txt under
-  # GUIDANCE_SANITIZE), the colav geometry and simulations. The numerical tests and the other
-  # programs run in the Release pass above: under ASan each command-line program costs about a
-  # minute of compilation (CLI11 and nlohmann-json are header-only), and the test command must stay
-  # well inside CI's 30 minutes.
-  cmake --build "$root/build-asan" -j"$jobs" --target guidance_tests voyage_tests colav_tests voyage
+  # What reads untrusted input and what indexes memory by hand: the NMEA/AIS decoders (the voyage
+  # decoder tests, then libFuzzer below), the YAML config parser, the route and the SIMD batch
+  # kernels and lane math (reduced unit-test binaries: tests/CMakeLists.txt under GUIDANCE_SANITIZE),
+  # the colav geometry and simulations. The numerical tests, the voyage analysis and the programs
+  # run in the Release pass above: under ASan each command-line program costs about a minute of
+  # compilation (CLI11 and nlohmann-json are header-only), and the test command must stay well
+  # inside CI's 30 minutes.
+  cmake --build "$root/build-asan" -j"$jobs" --target guidance_tests voyage_tests colav_tests
   ASAN_OPTIONS=detect_leaks=1 ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" \
-    -R '^(unit|voyage|colav)\.|^cli\.voyage$'
+    -R '^(unit|voyage|colav)\.'
   # Framing, reassembly, AIS and NMEA decoders under libFuzzer for a bounded time; any crash,
   # leak, sanitizer report or broken invariant fails the run.
   bash "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-60}"

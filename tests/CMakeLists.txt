@@ -106,10 +106,21 @@ add_test(NAME colav.replay-render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/r
 # NMEA 0183 / AIS conformance tests (tests/voyage): against ../shared/corpus, which may be
 # absent on a user's machine (the corpus tests then WARN and return).
 file(GLOB VOYAGE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voyage/*.cpp)
+if(GUIDANCE_SANITIZE)
+  # The sanitizer pass covers the decoders, which read untrusted bytes (with libFuzzer after it);
+  # the analysis above them (tracks, encounters, the log writer, the SQLite store) runs in the
+  # Release pass: compiling it again under ASan cost the test command about six minutes.
+  set(VOYAGE_TEST_SOURCES)
+  foreach(t ais_conformance nmea_conformance framing_and_reassembly summary_accounting voyage_logs)
+    list(APPEND VOYAGE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/voyage/test_${t}.cpp)
+  endforeach()
+endif()
 add_executable(voyage_tests $<TARGET_OBJECTS:guidance_catch_main> ${VOYAGE_TEST_SOURCES})
-target_link_libraries(voyage_tests PRIVATE guidance::voyage guidance::voyage_analysis ${GEOGRAPHICLIB_LIBRARY} Catch2::Catch2
-  nlohmann_json::nlohmann_json)
-target_include_directories(voyage_tests PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(voyage_tests PRIVATE guidance::voyage Catch2::Catch2 nlohmann_json::nlohmann_json)
+if(NOT GUIDANCE_SANITIZE)
+  target_link_libraries(voyage_tests PRIVATE guidance::voyage_analysis ${GEOGRAPHICLIB_LIBRARY})
+  target_include_directories(voyage_tests PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+endif()
 target_compile_definitions(voyage_tests PRIVATE GUIDANCE_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
 target_precompile_headers(voyage_tests PRIVATE <catch2/catch.hpp>)
 foreach(t IN LISTS VOYAGE_TEST_SOURCES)
