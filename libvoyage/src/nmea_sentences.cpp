@@ -355,6 +355,14 @@ struct Field {
   std::int8_t side_from = -1;
   Derive derive = nullptr;
 
+  // A copy with one member changed. Defined before the modifiers that use it: clang evaluates
+  // them in constant expressions and does not look ahead in the class for a template's body.
+  template <class T>
+  constexpr Field set(T Field::*member, T value) const {
+    Field f = *this;
+    f.*member = value;
+    return f;
+  }
   // Modifiers, used in the tables as num(...).nulled_by(5).
   constexpr Field hidden() const { return set(&Field::emit, false); }
   constexpr Field nulled_by(int s) const { return set(&Field::status, std::int8_t(s)); }
@@ -363,12 +371,6 @@ struct Field {
     return set(&Field::key_from, std::int8_t(letter_at)).set(&Field::keys, k);
   }
   constexpr Field sided_by(int s) const { return set(&Field::side_from, std::int8_t(s)); }
-  template <class T>
-  constexpr Field set(T Field::*member, T value) const {
-    Field f = *this;
-    f.*member = value;
-    return f;
-  }
 };
 
 constexpr std::uint8_t u8(int at) { return static_cast<std::uint8_t>(at); }
