@@ -65,8 +65,12 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
   }
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> k1(0.1, 30.0), k2(1.0, 100.0);
-  for (int variant = 0; variant < 7; ++variant) {
+  for (int variant = 0; variant < 8; ++variant) {
     Scenario sc = peer();
+    // 2 s steps: a stage's heading step d = c*h*r exceeds lane_math's kSmallStep for the candidates
+    // that turn hard, so within one pack some lanes take the rotation and others the full sine;
+    // every path must still choose per candidate alike (bit for bit on this north leg).
+    if (variant == 7) sc.simulation.dt_s = 2.0;
     if (variant == 1) set_mode(sc, Mode::ocean);
     if (variant == 2) sc = default_scenario(Mode::coastal);  // dt 0.1, rate limit on
     if (variant == 3) {
@@ -82,7 +86,7 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
     // few-ulp difference between the two cross-track forms at every step, inside a rate-limit
     // cycle; the bound below is looser for that variant only.
     if (variant == 6) sc = default_scenario(Mode::coastal);
-    if (variant >= 4) {  // a leg that is not due north, a current at an angle
+    if (variant >= 4 && variant <= 6) {  // a leg that is not due north, a current at an angle
       sc.route.waypoints = {{0, 0}, {14000, 9000}};
       sc.current.direction_deg = 130.0;
       sc.simulation.horizon_s = 600.0;
@@ -108,7 +112,7 @@ TEST_CASE("the SIMD batch path agrees with the scalar reference to 1e-12 and doe
       // operations as the reference (no FMA contraction), so where the cross-track form does the
       // reference's arithmetic exactly (a north-running leg: Pe' = u*sin(psi - 0) + Vp is y') the
       // results are bit-identical, limit cycles included.
-      if (variant < 4) {
+      if (variant < 4 || variant == 7) {
         CHECK(kernel[i].cost.J == ref[i].cost.J);
         CHECK(fast1[i].cost.J == ref[i].cost.J);
         CHECK(avx2[i].cost.J == ref[i].cost.J);

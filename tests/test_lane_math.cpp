@@ -112,3 +112,40 @@ TEST_CASE("non-finite inputs give NaN where libm does", "[lane_math]") {
   CHECK(std::abs(lane_sin(1e12)) <= 1.0);
   CHECK(std::abs(lane_cos(-3e17)) <= 1.0);
 }
+
+TEST_CASE("lane_sincos_step: a heading advanced by a small step is within 4 ulp of the exact sine and cosine", "[lane_math]") {
+  // rk4_step's stages: sin and cos of a + d from those of a. The oracle is libm's long double at
+  // the exact sum a + d (the rotation's point: the stage heading is not rounded first).
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> heading(-20.0, 20.0), step(-kSmallStep, kSmallStep);
+  double worst = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double a = heading(rng);
+    const double d = i % 4 == 0 ? step(rng) * 1e-3 : step(rng);  // small steps and the edge of the range
+    const SinCos<double> s = lane_sincos_step(lane_sincos(a), d, a + d);
+    const long double x = static_cast<long double>(a) + static_cast<long double>(d);
+    worst = std::max({worst, std::abs(s.sin - static_cast<double>(std::sin(x))) / 0x1p-53,
+                      std::abs(s.cos - static_cast<double>(std::cos(x))) / 0x1p-53});
+  }
+  INFO("worst absolute error: " << worst << " half-ulps of 1");
+  CHECK(worst <= 8.0);  // 4 ulp of a value of magnitude up to 1
+  // d = 0 gives the start's values exactly.
+  const SinCos<double> at = lane_sincos(0.7);
+  CHECK(lane_sincos_step(at, 0.0, 0.7).sin == at.sin);
+  CHECK(lane_sincos_step(at, 0.0, 0.7).cos == at.cos);
+}
+
+TEST_CASE("lane_sincos_step takes the full evaluation of the stage angle beyond kSmallStep", "[lane_math]") {
+  const double a = 1.3;
+  for (double d : {0.0625000001, -0.07, 0.5, -2.0, 40.0}) {
+    INFO(d);
+    const SinCos<double> s = lane_sincos_step(lane_sincos(a), d, a + d);
+    CHECK(s.sin == lane_sin(a + d));
+    CHECK(s.cos == lane_cos(a + d));
+  }
+  // At the bound itself the rotation is used, and is still accurate.
+  const SinCos<double> edge = lane_sincos_step(lane_sincos(a), kSmallStep, a + kSmallStep);
+  CHECK(std::abs(edge.sin - std::sin(static_cast<long double>(a) + kSmallStep)) < 5e-16);
+  // NaN propagates through the rotation (a NaN step compares false and is not sent to the fallback).
+  CHECK(std::isnan(lane_sincos_step(lane_sincos(a), std::nan(""), std::nan("")).sin));
+}

@@ -15,6 +15,7 @@
 
 #include <bit>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 
 #include "guidance/lanes.hpp"
@@ -137,8 +138,14 @@ GUIDANCE_ALWAYS_INLINE T atan_poly(T t) {
 }
 }  // namespace lane_math_detail
 
-// atan: odd symmetry, atan(a) = pi/2 - atan(1/a) above 1, atan(a) = pi/6 + atan((a*sqrt3 - 1)/(a + sqrt3))
-// above tan(pi/12), then the series.
+// atan: odd symmetry, atan(a) = pi/2 - atan(1/a) above 1, atan(b) = pi/6 + atan((b*sqrt3 - 1)/(b + sqrt3))
+// above tan(pi/12), then the series. The reduced argument is one quotient num/den in every case
+// (for a > 1, b = 1/a multiplied through), so a lane pays one division, not two:
+//   a <= tan(pi/12):          t = a                                atan a = atan t
+//   tan(pi/12) < a <= 1:      t = (a sqrt3 - 1) / (a + sqrt3)      atan a = pi/6 + atan t
+//   1 < a < cot(pi/12):       t = (sqrt3 - a) / (1 + a sqrt3)      atan a = pi/2 - (pi/6 + atan t)
+//   a >= cot(pi/12):          t = 1 / a                            atan a = pi/2 - atan t
+inline constexpr double kCotPi12 = 3.7320508075688772;  // 2 + sqrt3
 template <class T>
 GUIDANCE_ALWAYS_INLINE T poly_atan(T x) {
   using lanes::greater;
@@ -148,25 +155,28 @@ GUIDANCE_ALWAYS_INLINE T poly_atan(T x) {
   using namespace lane_math_detail;
   const T a = abs(x);
   const auto big = greater(a, T(1.0));
-  const T b = select(big, a, 1.0 / a);
-  const auto mid = greater(b, T(kTanPi12));
-  const T t = select(mid, b, (b * kSqrt3 - 1.0) / (b + kSqrt3));
-  T y = atan_poly(t);
-  y = select(mid, y, y + kPi6);
-  y = select(big, y, lane_math_detail::kHalfPi - y);
-  return select(less(x, T(0.0)), y, -y);
+  const auto above_lo = greater(a, T(kTanPi12));  // the pi/6 shift, for a <= 1
+  const auto below_hi = less(a, T(kCotPi12));     // the pi/6 shift, for a > 1
+  const T num = select(big, select(above_lo, a, a * kSqrt3 - 1.0), select(below_hi, T(1.0), kSqrt3 - a));
+  const T den = select(big, select(above_lo, T(1.0), a + kSqrt3), select(below_hi, a, 1.0 + a * kSqrt3));
+  const T y = atan_poly(num / den);
+  const T y_small = select(above_lo, y, y + kPi6);
+  const T y_big = select(below_hi, y, y + kPi6);
+  const T r = select(big, y_small, lane_math_detail::kHalfPi - y_big);
+  return select(less(x, T(0.0)), r, -r);
 }
 
-// The same arithmetic for one double, computing only the branch it takes (two divisions saved).
+// The same arithmetic for one double, computing only the branch it takes.
 inline double poly_atan(double x) {
   using namespace lane_math_detail;
   const double a = std::abs(x);
-  const bool big = a > 1.0;
-  const double b = big ? 1.0 / a : a;
-  const bool mid = b > kTanPi12;
-  double y = atan_poly(mid ? (b * kSqrt3 - 1.0) / (b + kSqrt3) : b);
-  if (mid) y = y + kPi6;
-  if (big) y = kHalfPi - y;
+  double y;
+  if (a > 1.0) {
+    y = a < kCotPi12 ? atan_poly((kSqrt3 - a) / (1.0 + a * kSqrt3)) + kPi6 : atan_poly(1.0 / a);
+    y = kHalfPi - y;
+  } else {
+    y = a > kTanPi12 ? atan_poly((a * kSqrt3 - 1.0) / (a + kSqrt3)) + kPi6 : atan_poly(a / 1.0);
+  }
   return x < 0.0 ? -y : y;
 }
 
@@ -242,6 +252,31 @@ inline SinCos<double> lane_sincos(double x) {
   return {poly_sin(x), poly_cos(x)};
 }
 
+// sin and cos of (a + d) from those of a, for the small step d an RK4 stage adds to a heading
+// (d = c*h*r: at most a few hundredths of a radian for a ship). Why: each stage of a step
+// otherwise reduces and evaluates a full sine (and cosine) of the stage heading, the largest
+// part of a Nomoto step's cost; here a stage costs two short polynomials and a rotation,
+//   sin(a + d) = sin a cos d + cos a sin d,   cos(a + d) = cos a cos d - sin a sin d.
+// For |d| <= kSmallStep the Taylor polynomials below omit terms under 3e-20 relative, so the result
+// is within a few ulp of the exact sine of a + d (tests/test_lane_math.cpp), and it is the sine of
+// the stage's exact heading a + d rather than of a + d rounded. A lane whose |d| is larger (a
+// long step, a spinning ship) takes lane_sincos(angle), angle being the stage's heading as the
+// state holds it; a pack computes that only when one of its lanes needs it, and selects per lane,
+// so every path (double, packs, Twin, Jet) takes the same branch per candidate and rounds alike.
+inline constexpr double kSmallStep = 0.0625;  // [rad]: 1/16, a 0.5 s step at 0.125 rad/s
+namespace lane_math_detail {
+//   sin d = d + d^3 (-1/3! + d^2/5! - d^4/7! + d^6/9!),  cos d = (1 - d^2/2) + d^4 (1/4! - d^2/6! + d^4/8! - d^6/10!)
+template <class T>
+GUIDANCE_ALWAYS_INLINE SinCos<T> small_sincos(const T& d) {
+  const T z = d * d;
+  const T ps = ((inv_factorial(9) * z - inv_factorial(7)) * z + inv_factorial(5)) * z - inv_factorial(3);
+  const T pc = ((-inv_factorial(10) * z + inv_factorial(8)) * z - inv_factorial(6)) * z + inv_factorial(4);
+  return {d + (d * z) * ps, (1.0 - 0.5 * z) + (z * z) * pc};
+}
+}  // namespace lane_math_detail
+template <class S>
+GUIDANCE_ALWAYS_INLINE SinCos<S> lane_sincos_step(const SinCos<S>& at, const S& d, const S& angle);
+
 // exp(x) for -20 <= x <= 0 (the MMG wake correction's exp(-C1*|beta_P|); callers clamp): written
 // once over the lane type, so a SIMD kernel and the double path round identically. exp(x) =
 // p(x/32)^32 with p the degree-16 Taylor polynomial (truncation < 1e-18 on [-0.625, 0]) by Horner,
@@ -294,6 +329,28 @@ GUIDANCE_ALWAYS_INLINE SinCos<S> lane_sincos(const S& x) {
   } else {
     return {lane_sin(x), lane_cos(x)};
   }
+}
+
+
+template <class S>
+GUIDANCE_ALWAYS_INLINE SinCos<S> lane_sincos_step(const SinCos<S>& at, const S& d, const S& angle) {
+  using std::abs;
+  const SinCos<S> sd = lane_math_detail::small_sincos(d);
+  SinCos<S> out{at.sin * sd.cos + at.cos * sd.sin, at.cos * sd.cos - at.sin * sd.sin};
+  if constexpr (requires { { abs(d) > kSmallStep } -> std::convertible_to<bool>; }) {
+    if (abs(d) > kSmallStep) out = lane_sincos(angle);  // double and Jet: a branch
+  } else {
+    using lanes::any_greater;
+    using lanes::greater;
+    using lanes::select;
+    const S ad = abs(d);
+    if (any_greater(ad, S(kSmallStep))) {
+      const SinCos<S> full = lane_sincos(angle);
+      const auto far = greater(ad, S(kSmallStep));
+      out = {select(far, out.sin, full.sin), select(far, out.cos, full.cos)};
+    }
+  }
+  return out;
 }
 
 }  // namespace guidance

@@ -33,6 +33,7 @@ inline bool less(double a, double b) { return a < b; }
 inline bool greater(double a, double b) { return a > b; }
 inline bool greater_equal(double a, double b) { return a >= b; }
 inline bool less_equal(double a, double b) { return a <= b; }
+inline bool any_greater(double a, double b) { return a > b; }  // the packs: a > b in any lane
 }  // namespace lanes
 
 }  // namespace guidance

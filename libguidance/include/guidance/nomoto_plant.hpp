@@ -48,10 +48,17 @@ class NomotoPlant {
   // psi' = r, r' = (K*delta - r)/T, x' = u*cos(psi) + Vc_n, y' = u*sin(psi) + Vc_e.
   template <class S>
   State<S> derivative(const State<S>& s, const S& delta, const CurrentModel& current) const {
+    return derivative(s, delta, current, lane_sincos(heading_angle(s)));
+  }
+  // The same with sin and cos of heading_angle(s) given (rk4_step carries them across its stages).
+  template <class S>
+  State<S> derivative(const State<S>& s, const S& delta, const CurrentModel& current, const SinCos<S>& heading) const {
     const CurrentVelocity<S> c = current.evaluate(s[2]);
-    const SinCos<S> heading = lane_sincos(s[2]);
     return {u_ * heading.cos + c.north, u_ * heading.sin + c.east, s[3], (K_ * delta - s[3]) * inv_T_};
   }
+  static constexpr int kHeadingIndex = 2;  // the state whose sine and cosine the derivative takes
+  template <class S>
+  static const S& heading_angle(const State<S>& s) { return s[2]; }
 
   template <class S>
   State<S> initial(const InitialState& i) const {
@@ -99,9 +106,17 @@ class NomotoCrossTrackPlant {
         v_perp_(-current.north_mps() * leg.sin_c + current.east_mps() * leg.cos_c) {}
 
   template <class S>
-  State<S> derivative(const State<S>& s, const S& delta, const CurrentModel&) const {
-    return {u_ * lane_sin(s[1] - course_) + v_perp_, s[2], (K_ * delta - s[2]) * inv_T_};
+  State<S> derivative(const State<S>& s, const S& delta, const CurrentModel& current) const {
+    return derivative(s, delta, current, SinCos<S>{lane_sin(heading_angle(s)), S(0.0)});
   }
+  // The same with the sine of psi - chi given (only .sin is read).
+  template <class S>
+  State<S> derivative(const State<S>& s, const S& delta, const CurrentModel&, const SinCos<S>& heading) const {
+    return {u_ * heading.sin + v_perp_, s[2], (K_ * delta - s[2]) * inv_T_};
+  }
+  static constexpr int kHeadingIndex = 1;  // psi; the angle is psi - chi, and chi is constant
+  template <class S>
+  S heading_angle(const State<S>& s) const { return s[1] - course_; }
 
   double speed_mps() const { return u_; }
 
@@ -121,6 +136,12 @@ double straight_trim_rudder_rad(const Plant& plant) {
 }
 
 // Classic fixed-step RK4 with the input held over the step (zero-order hold).
+//
+// The heading's sine and cosine: a plant that names its heading state (kHeadingIndex) and the
+// angle whose sine and cosine its derivative needs (heading_angle: psi, or psi - chi) gets them
+// from one full evaluation at the start of the step; each later stage, whose angle is the
+// start's plus d = c*h*psi'(previous stage), gets them by lane_sincos_step (a rotation by d:
+// lane_math.hpp says why and how exact). Every path (reference, kernels, Jets) runs this same code.
 template <class Plant, class S>
 typename Plant::template State<S> rk4_step(const Plant& plant, const typename Plant::template State<S>& s,
                                            const S& delta, const CurrentModel& current, double dt) {
@@ -137,14 +158,28 @@ typename Plant::template State<S> rk4_step(const Plant& plant, const typename Pl
       return delta;
     }
   }();
-  const State k1 = plant.derivative(s, in, current);
+  constexpr bool kCarriesHeading = requires { Plant::kHeadingIndex; plant.heading_angle(s); };
+  State k1, k2, k3, k4;
   State t;
-  for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k1[i];
-  const State k2 = plant.derivative(t, in, current);
-  for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k2[i];
-  const State k3 = plant.derivative(t, in, current);
-  for (int i = 0; i < n; ++i) t[i] = s[i] + dt * k3[i];
-  const State k4 = plant.derivative(t, in, current);
+  if constexpr (kCarriesHeading) {
+    constexpr int hi = Plant::kHeadingIndex;
+    const SinCos<S> trig0 = lane_sincos(S(plant.heading_angle(s)));
+    k1 = plant.derivative(s, in, current, trig0);
+    for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k1[i];
+    k2 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(h2 * k1[hi]), S(plant.heading_angle(t))));
+    for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k2[i];
+    k3 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(h2 * k2[hi]), S(plant.heading_angle(t))));
+    for (int i = 0; i < n; ++i) t[i] = s[i] + dt * k3[i];
+    k4 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(dt * k3[hi]), S(plant.heading_angle(t))));
+  } else {
+    k1 = plant.derivative(s, in, current);
+    for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k1[i];
+    k2 = plant.derivative(t, in, current);
+    for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k2[i];
+    k3 = plant.derivative(t, in, current);
+    for (int i = 0; i < n; ++i) t[i] = s[i] + dt * k3[i];
+    k4 = plant.derivative(t, in, current);
+  }
   State out;
   for (int i = 0; i < n; ++i) out[i] = s[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   return out;

@@ -17,6 +17,7 @@ inline bool greater(double a, double b) { return a > b; }
 inline bool less(double a, double b) { return a < b; }
 inline bool greater_equal(double a, double b) { return a >= b; }
 inline bool less_equal(double a, double b) { return a <= b; }
+inline bool any_greater(double a, double b) { return a > b; }
 inline double abs(double a) { return std::abs(a); }
 
 }  // namespace guidance::simd

@@ -56,6 +56,7 @@ inline __m256d greater(Pack4 a, Pack4 b) { return _mm256_cmp_pd(a.v, b.v, _CMP_G
 inline __m256d less(Pack4 a, Pack4 b) { return _mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ); }
 inline __m256d greater_equal(Pack4 a, Pack4 b) { return _mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ); }
 inline __m256d less_equal(Pack4 a, Pack4 b) { return _mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ); }
+inline bool any_greater(Pack4 a, Pack4 b) { return _mm256_movemask_pd(greater(a, b)) != 0; }  // in any lane
 
 // The branchy helpers of angles.hpp, as blends with the same comparisons (NaN passes through).
 inline Pack4 saturate(Pack4 v, double lo, double hi) {

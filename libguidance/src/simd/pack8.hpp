@@ -56,6 +56,7 @@ inline __mmask8 greater(Pack8 a, Pack8 b) { return _mm512_cmp_pd_mask(a.v, b.v, 
 inline __mmask8 less(Pack8 a, Pack8 b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ); }
 inline __mmask8 greater_equal(Pack8 a, Pack8 b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ); }
 inline __mmask8 less_equal(Pack8 a, Pack8 b) { return _mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ); }
+inline bool any_greater(Pack8 a, Pack8 b) { return greater(a, b) != 0; }  // in any lane
 
 // The branchy helpers of angles.hpp, as blends with the same comparisons (NaN passes through).
 inline Pack8 saturate(Pack8 v, double lo, double hi) {

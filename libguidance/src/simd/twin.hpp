@@ -91,6 +91,10 @@ GUIDANCE_TWIN_COMPARE(less)
 GUIDANCE_TWIN_COMPARE(greater_equal)
 GUIDANCE_TWIN_COMPARE(less_equal)
 #undef GUIDANCE_TWIN_COMPARE
+template <class P>
+GUIDANCE_ALWAYS_INLINE bool any_greater(const Twin<P>& x, const Twin<P>& y) {
+  return any_greater(x.a, y.a) || any_greater(x.b, y.b);
+}
 
 // Lane-wise select: mask lanes take y (as the packs' select).
 template <class M, class P>

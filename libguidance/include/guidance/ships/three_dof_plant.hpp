@@ -63,6 +63,15 @@ class ThreeDofPlant {
   }
   template <class S>
   GUIDANCE_ALWAYS_INLINE State<S> derivative(const State<S>& s, const HeldRudder<S>& in, const CurrentModel& current) const {
+    return derivative(s, in, current, lane_sincos(s[2]));
+  }
+  // The same with sin and cos of the heading given (rk4_step carries them across its stages).
+  static constexpr int kHeadingIndex = 2;
+  template <class S>
+  static const S& heading_angle(const State<S>& s) { return s[2]; }
+  template <class S>
+  GUIDANCE_ALWAYS_INLINE State<S> derivative(const State<S>& s, const HeldRudder<S>& in, const CurrentModel& current,
+                                             const SinCos<S>& heading) const {
     const S& delta_in = in.delta;
     const S& psi = s[2];
     const S& u = s[3];
@@ -77,7 +86,6 @@ class ThreeDofPlant {
       a = model_.accel(u, v, r, delta);
     }
     const CurrentVelocity<S> c = current.evaluate(psi);
-    const SinCos<S> heading = lane_sincos(psi);  // one reduction for both
     const S& cp = heading.cos;
     const S& sp = heading.sin;
     S ddelta(0.0);
