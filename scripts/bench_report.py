@@ -15,7 +15,7 @@ py = [float(r["python_vec_wall_s"]) for r in rows]
 pyga = [float(r["python_vec_ga_wall_s"]) for r in rows]
 ratios = [p / c for p, c in zip(py, cpp)]
 b = {(x["path"], x["batch"], x["threads"]): x["ship_steps_per_s"] for x in d["batch"]}
-OPS = 400  # lane-operations per ship-step, counted from the kernel and lane_math.hpp (see the text)
+OPS = 315  # lane-operations per ship-step, counted from the kernel and lane_math.hpp (see the text)
 PEAK = 2 * 2.1e9 * 16
 
 
@@ -32,9 +32,15 @@ L.append(f"Machine: {d['machine']['cpu']}, {d['machine']['threads']} cores (VM, 
          f"[bench-los-{stamp}.json](bench-los-{stamp}.json), [ga-vs-peer-{stamp}.csv](ga-vs-peer-{stamp}.csv). "
          "Scenario: `configs/peer-benchmark.yaml` (the Python peer's, 3000 steps of 0.5 s). One ship-step = one "
          "candidate advanced one step.\n")
+if not d.get("cpu_avx512"):
+    L.append("This VM had no AVX-512 the day it was measured, so the default kernel is the AVX2 one (eight candidates as two "
+             "4-lane packs). The AVX-512 VM of 2026-12-14 measured 1.6e8 ship-steps/s on 2 threads with the four-sine kernel "
+             "(bench-los-2026-12-14.json); compare the C++/peer ratio within one session, not absolute times across days "
+             "(the peer's own time varies with the host as much as ours).\n")
 L.append("## Ship-steps per second\n")
 L.append("| path | batch 1 | batch 48 | batch 1000 | batch 100 000 |\n|---|---|---|---|---|")
-for path, label in [("simd", "batch kernel, AVX-512 (default on this CPU)"), ("simd_avx2", "batch kernel, AVX2"),
+default_isa = "AVX-512" if d.get("cpu_avx512") else "AVX2"
+for path, label in [("simd", f"batch kernel, {default_isa} (the default on this CPU)"), ("simd_avx2", "batch kernel, AVX2 (forced)"),
                     ("scalar_kernel", "batch kernel on plain doubles (no SIMD)"),
                     ("scalar", "reference `simulate<double>` per candidate")]:
     for t in [1, 2]:
@@ -45,10 +51,10 @@ s1, s2 = b[(simd, 1000, 1)], b[(simd, 1000, 2)]
 L.append("## Targets\n")
 L.append("| target | measured | held |\n|---|---|---|")
 L.append(f"| batch path >= 1e8 ship-steps/s on 2 cores | {f(s2)} (batch 1000), {f(b[(simd, 100000, 2)])} (100 000); "
-         f"AVX2 kernel {f(b[('simd_avx2', 1000, 2)])} | yes |")
+         f"AVX2 kernel {f(b[('simd_avx2', 1000, 2)])} | {'yes' if s2 >= 1e8 else '**no**'} |")
 sk = d["scalar_kernel"]["ship_steps_per_s"]
 L.append(f"| scalar path >= 1e7 per core | scalar kernel {f(sk)}; the full-state reference `simulate<double>` "
-         f"{f(d['scalar']['ship_steps_per_s'])} | {'yes' if sk >= 1e7 else '**no**'} (kernel); the reference is slower, see below |")
+         f"{f(d['scalar']['ship_steps_per_s'])} | {'yes' if sk >= 1e7 else '**no**'} (kernel) |")
 L.append(f"| paper GA (50 x 50) whole `tune-los` process < 0.1 s | median {st.median(cpp):.3f} s over {len(cpp)} runs "
          f"(GA alone in-process: {d['ga']['wall_s_all_threads']:.3f} s on 2 threads, {d['ga']['wall_s_1_thread']:.3f} s on 1) | "
          f"{'yes' if st.median(cpp) < 0.1 else '**no**'} |")
@@ -69,13 +75,15 @@ L.append(f"- GA population ({ps['generations']} generations, 2 threads): "
          + f"; linear, slope {ps['slope_s_per_individual'] * 1e3:.3f} ms per individual, R^2 = {ps['r2']:.4f}.\n")
 L.append("## How close to the machine's limit\n")
 L.append("Operations one ship-step needs in the kernel (counted from its code, per lane): guidance 5 + atan, PD and `ssa` 12, "
-         "steering gear 10, heading error 9, criterion and metrics about 25, RK4 on the cross-track plant 63 + 4 sin: about "
-         "124 arithmetic, compare and blend operations plus 4 sin and 1 atan. The sin of `lane_math.hpp` is about 56 lane "
-         "operations (reduction 17, quadrant and coefficient selects 13, Estrin polynomial 16, recombination 10) and its "
-         "atan about 50 (reductions with two divisions 18, polynomial 30, selects 8), "
+         "steering gear 10, heading error 9, criterion and metrics about 25, RK4 on the cross-track plant 63, plus the "
+         "heading's sine: one full sine and cosine of the step's heading (about 60 lane operations: reduction 17, two "
+         "Estrin polynomials 28, selects and recombination 15) and, for each of the three later stages, the rotation by "
+         "the stage's small step (about 27: two short polynomials 20, the rotation 3, the bound check 4); the atan is "
+         "about 50 (reduction to one quotient with one division 18, polynomial 30, selects). Before the stage rotation "
+         "(2026-12-14) a step took four full sines, about 400 lane operations; now about 124 + 60 + 81 + 50, "
          f"which gives about {OPS} lane-operations per ship-step. "
          f"At {f(s2)} ship-steps/s that is {s2 * OPS / 1e9:.0f} G lane-operations/s against a peak of "
-         f"{PEAK / 1e9:.0f} G/s (2 Zen 4 cores x 2.1 GHz nominal x 16 double lane-operations per cycle: four 256-bit FP pipes, "
+         f"{PEAK / 1e9:.0f} G/s (2 cores x 2.1 GHz nominal x 16 double lane-operations per cycle: four 256-bit FP pipes as on Zen 2-4, "
          f"FMA not counted as two): about {s2 * OPS / PEAK:.0%}. The VM hides the real clock and the hardware counters "
          "(`perf stat`: not supported), so this is an estimate. Two divisions per step are kept on purpose: `ssa` divides by "
          "2*pi exactly as the scalar path does, so both wrap at the same points.\n")
@@ -96,14 +104,22 @@ L.append("- **One sin/cos/atan for every path** (`lane_math.hpp`): templates ove
          "the cross-track form rounds differently from rotating (x, y), the worst difference is 5e-13 relative with the "
          "rate limit on and 2e-14 without (test_batch). Before (glibc's libmvec, up to 3 ulp from libm) rudder-rate "
          "limit cycles amplified the ulps to 5e-11.")
+L.append("- **The heading's sine carried across the RK4 stages** (`rk4_step`, `lane_sincos_step`): the step's heading gets "
+         "one full sine and cosine; each later stage, whose heading is the step's plus d = c*h*r, gets its sine by the "
+         "rotation sin(a + d) = sin a cos d + cos a sin d with short Taylor polynomials for |d| <= 1/16 rad (omitted terms "
+         "under 3e-20 relative; within 3 half-ulps of the exact sine of a + d in test_lane_math), and a lane with a larger d "
+         "takes the full evaluation. Every path (reference, kernels, Jets) runs this one rk4_step, so they still agree "
+         "bit for bit on north legs, also with 2 s steps where some lanes of a pack take the full evaluation (test_batch). "
+         "J moved from the four-sine values by about 1e-15 relative; the local optimisers of the paper reproduction, on the "
+         "non-smooth coastal landscape, moved in their last digits.")
 L.append("- The linear yaw dynamics are integrated by the same RK4 as the reference (not by their exact exponential), so "
-         "the psi and r stages match it to the bit; the exponential would differ by RK4's own truncation error and save "
-         "only a small part of the step next to the four sines.")
+         "the psi and r stages match it to the bit; the exponential would differ by RK4's own truncation error.")
 L.append("- Identical results at any thread count: each candidate lives in one lane of one chunk, with no reduction "
          "across candidates (tested at 1 and 2 threads for every kernel).\n")
 L.append("## The reference path\n")
 L.append(f"`simulate<double>` on the full (x, y, psi, r) state runs at {f(d['scalar']['ship_steps_per_s'])} ship-steps/s per "
-         "core: a sincos per RK4 stage and a leg-switching test each step, so that multi-leg routes and time series work. It "
+         "core: a sincos of the heading per step (rotated across the stages, as in the kernels) and a leg-switching test each "
+         "step, so that multi-leg routes and time series work. It "
          "is what the kernels are tested against and what `sim-los` and the final re-simulation of `tune-los` use; tuning "
          "goes through the kernels.\n")
 bc = land["best_cell"]
