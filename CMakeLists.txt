@@ -58,7 +58,8 @@ if(GUIDANCE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installable package: find_package(guidance) gives guidance::guidance, guidance::voyage and guidance::colav;
+# Installable package: find_package(guidance) gives guidance::guidance, guidance::voyage, guidance::voyage_analysis
+# and guidance::colav;
 # guidance::optimizers (Ceres, NLopt) is its own export, loaded when those are found or when
 # the component is asked for (find_package(guidance COMPONENTS optimizers)).
 install(EXPORT guidanceTargets NAMESPACE guidance:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guidance)

@@ -42,3 +42,7 @@ target_link_libraries(guidance_voyage_analysis
   PRIVATE ${GEOGRAPHICLIB_LIBRARY})
 target_compile_options(guidance_voyage_analysis PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(guidance_voyage_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME voyage_analysis)
+# Installed with the package (issue 13): the static library records GeographicLib (private, link
+# only) by the path found here and SQLite through CMake's FindSQLite3 (guidanceConfig.cmake finds it).
+install(TARGETS guidance_voyage_analysis EXPORT guidanceTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

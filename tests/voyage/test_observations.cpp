@@ -182,6 +182,11 @@ TEST_CASE("iso_utc / parse_iso_utc: a known value, fractions, round trip, malfor
     CHECK(va::iso_utc(-1.0) == "1969-12-31T23:59:59Z");
     CHECK(va::iso_utc(951782400.0) == "2000-02-29T00:00:00Z");  // 2000 is a leap year (400 rule)
     CHECK(va::iso_utc(4107542400.0) == "2100-03-01T00:00:00Z");  // 2100 is not
+    // The digits are placed by hand: leading zeros of the year and of every field, the range's ends.
+    CHECK(va::iso_utc(-62167219200.0) == "0000-01-01T00:00:00Z");
+    CHECK(va::iso_utc(-62135596800.0 + 3661.005) == "0001-01-01T01:01:01.005Z");
+    CHECK(va::iso_utc(253402300799.0) == "9999-12-31T23:59:59Z");
+    CHECK(va::iso_utc(253402300800.0).empty());
     CHECK(va::parse_iso_utc("2100-02-29T00:00:00Z") == std::nullopt);
   }
   SECTION("fractions: kept to the millisecond, rounding carries into the second") {

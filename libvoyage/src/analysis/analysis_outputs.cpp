@@ -1,6 +1,7 @@
 #include "voyage/analysis/analysis_outputs.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -20,9 +21,18 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 std::string num(double v) {
   if (std::isnan(v)) return "NaN";
   if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  // std::to_chars formats as printf's %.10g does, without the locale and format parsing that made
+  // snprintf a third of a large analysis's time.
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  return std::string(buf, r.ptr);
+}
+
+// printf's %.*f, through std::to_chars (see num).
+std::string fixed_text(double v, int decimals) {
+  char buf[400];  // %f of the largest double has 309 digits before the point
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  return r.ec == std::errc() ? std::string(buf, r.ptr) : std::string("NaN");
 }
 
 // A JSON number, or the string "NaN"/"Infinity" (JSON has no literal for them; never null).
@@ -35,9 +45,7 @@ nlohmann::json jnum(double v) {
 // Fixed decimals for the report's tables.
 std::string fix(double v, int decimals) {
   if (std::isnan(v)) return "–";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return fixed_text(v, decimals);
 }
 
 // The figures of an encounter at its start and end moments (see encounters_csv).
@@ -125,7 +133,6 @@ std::string tracks_geojson(const Tracks& t) {
   std::string o = "{\"type\": \"FeatureCollection\", \"features\": [";
   bool first_feature = true;
   if (t.frame) {
-    char buf[64];
     auto add = [&](const Track& tr) {
       // The own track at every tick; a target's at most one vertex per 10 s (and its last): a
       // chart needs no more, and the file stays in proportion to the voyage, not to the clock.
@@ -139,8 +146,11 @@ std::string tracks_geojson(const Tracks& t) {
           const std::size_t idx = (k + every >= s.samples.size()) ? s.samples.size() - 1 : k;
           const TrackSample& x = s.samples[idx];
           const LocalFrame::LatLon g = t.frame->to_geodetic(x.north_m, x.east_m);
-          std::snprintf(buf, sizeof buf, "%s[%.7f, %.7f]", k ? ", " : "", g.lon_deg, g.lat_deg);
-          o += buf;
+          o += k ? ", [" : "[";
+          o += fixed_text(g.lon_deg, 7);
+          o += ", ";
+          o += fixed_text(g.lat_deg, 7);
+          o += ']';
           if (idx == s.samples.size() - 1) break;
         }
         o += "]}, \"properties\": {\"mmsi\": " + std::to_string(tr.mmsi) + ", \"own\": " + (tr.own ? "true" : "false") +

@@ -93,13 +93,21 @@ OwnLength own_length(const Tracks& tracks, const EncounterOptions& o) {
 // ---------------------------------------------------------------------------------------------
 // The common clock
 
-using TickIndex = std::map<std::int64_t, const TrackSample*>;
-
-// Every sample by its tick. Segments do not overlap; should they, the first sample of a tick wins.
+// Every sample by its tick, ascending. Segments do not overlap; should they, the first sample of a
+// tick wins. A sorted vector, not a map: a day of 500 targets is 43 million ticks, and the scan
+// below walks two of these lists side by side.
+using TickIndex = std::vector<std::pair<std::int64_t, const TrackSample*>>;
 TickIndex index_ticks(const Track& track, double step_s) {
   TickIndex index;
+  std::size_t n = 0;
+  for (const auto& segment : track.segments) n += segment.samples.size();
+  index.reserve(n);
   for (const auto& segment : track.segments)
-    for (const auto& s : segment.samples) index.emplace(std::llround(s.t / step_s), &s);
+    for (const auto& s : segment.samples) index.emplace_back(std::llround(s.t / step_s), &s);
+  const auto by_tick = [](const auto& a, const auto& b) { return a.first < b.first; };
+  if (!std::is_sorted(index.begin(), index.end(), by_tick)) std::stable_sort(index.begin(), index.end(), by_tick);
+  index.erase(std::unique(index.begin(), index.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+              index.end());
   return index;
 }
 
@@ -157,9 +165,15 @@ RunScan scan_runs(const TickIndex& own, const TickIndex& target, double length_m
     if (!current.series.empty()) scan.runs.push_back(std::move(current));
     current = Run{};
   };
+  auto own_it = own.begin();
   for (const auto& [k, ts] : target) {
-    const auto own_it = own.find(k);
-    if (own_it == own.end()) {
+    // Both lists ascend: the own tick is usually the next one; else a binary search from here.
+    if (own_it != own.end() && own_it->first < k) {
+      ++own_it;
+      if (own_it != own.end() && own_it->first < k)
+        own_it = std::lower_bound(own_it, own.end(), k, [](const auto& e, std::int64_t x) { return e.first < x; });
+    }
+    if (own_it == own.end() || own_it->first != k) {
       close();
       continue;
     }

@@ -256,11 +256,21 @@ std::string iso_utc(UtcSeconds t) {
   const CivilDate c = civil_from_days(day);
   const auto s_of_day = static_cast<int>(ms_of_day / 1000);
   const auto milli = static_cast<int>(ms_of_day % 1000);
-  char buf[48];
-  int n = std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT%02d:%02d:%02d", static_cast<long long>(c.y), c.m, c.d,
-                        s_of_day / 3600, s_of_day / 60 % 60, s_of_day % 60);
-  if (milli != 0) n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ".%03d", milli);
-  std::string out(buf, static_cast<std::size_t>(n));
+  // By hand, not snprintf: a series CSV prints one per tick (and the year is 0..9999 here).
+  std::string out = "0000-00-00T00:00:00";
+  auto put = [&out](std::size_t at, long long v, int width) {
+    for (int i = width - 1; i >= 0; --i, v /= 10) out[at + static_cast<std::size_t>(i)] = static_cast<char>('0' + v % 10);
+  };
+  put(0, static_cast<long long>(c.y), 4);
+  put(5, c.m, 2);
+  put(8, c.d, 2);
+  put(11, s_of_day / 3600, 2);
+  put(14, s_of_day / 60 % 60, 2);
+  put(17, s_of_day % 60, 2);
+  if (milli != 0) {
+    out += ".000";
+    put(20, milli, 3);
+  }
   out.push_back('Z');
   return out;
 }

@@ -50,8 +50,11 @@ LocalFrame::LatLon LocalFrame::to_geodetic(double north_m, double east_m) const 
   // the frame. Reverse(x, y, 0) would not do: the plane lies above the ellipsoid (7.7 m at 10 km)
   // and the vertical there is tilted from the plane's, so that point is about a centimetre off.
   // Iterate on z instead: each pass drops the point onto the ellipsoid and takes its z; the height
-  // left shrinks by about (range / earth radius)^2 per pass.
-  double z = 0.0, lat = 0.0, lon = 0.0, h = 0.0;
+  // left shrinks by about (range / earth radius)^2 per pass. Starting from the sphere's drop
+  // -(n^2 + e^2)/(2R) instead of 0 leaves centimetres instead of metres for the first pass, so a
+  // point 20 km out converges in two passes instead of three (the GeoJSON writes many of them).
+  constexpr double kMeanRadiusM = 6371008.8;
+  double z = -(north_m * north_m + east_m * east_m) / (2.0 * kMeanRadiusM), lat = 0.0, lon = 0.0, h = 0.0;
   for (int pass = 0; pass < 8; ++pass) {
     impl_->lc.Reverse(east_m, north_m, z, lat, lon, h);
     if (!(std::abs(h) > 1e-7)) break;  // 0.1 um; also stops on NaN
@@ -68,10 +71,28 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // ---------------------------------------------------------------------------------------------
 // Angles and interpolation
 
+// fmod's answer, without the call where the angle is already in [0, 4pi) (every interpolated
+// course and heading): a - 2pi is exact there (Sterbenz), as fmod is.
 double wrap_2pi(double a) {
-  double r = std::fmod(a, kTwoPi);
-  if (r < 0.0) r += kTwoPi;
+  if (a >= 0.0 && a < kTwoPi) return a;
+  double r;
+  if (a >= kTwoPi && a < 2.0 * kTwoPi) {
+    r = a - kTwoPi;
+  } else {
+    r = std::fmod(a, kTwoPi);
+    if (r < 0.0) r += kTwoPi;
+  }
   return r >= kTwoPi ? 0.0 : r;  // -tiny + 2pi rounds to 2pi
+}
+
+// std::remainder(d, 2pi) (the shorter arc), without the call where |d| < 2pi: d itself on
+// [-pi, pi] (the tie at pi keeps the even quotient 0, as remainder does), else d -+ 2pi, exact.
+double shorter_arc(double d) {
+  constexpr double kPi = std::numbers::pi;
+  if (d >= -kPi && d <= kPi) return d;
+  if (d > kPi && d < kTwoPi) return d - kTwoPi;
+  if (d < -kPi && d > -kTwoPi) return d + kTwoPi;
+  return std::remainder(d, kTwoPi);
 }
 
 double lerp(double a, double b, double w) { return a + (b - a) * w; }
@@ -82,7 +103,7 @@ double lerp_angle(double a, double b, double w) {
   if (w == 0.0) return std::isnan(a) ? kNaN : wrap_2pi(a);
   if (w == 1.0) return std::isnan(b) ? kNaN : wrap_2pi(b);
   if (std::isnan(a) || std::isnan(b)) return kNaN;
-  return wrap_2pi(a + w * std::remainder(b - a, kTwoPi));
+  return wrap_2pi(a + w * shorter_arc(b - a));
 }
 
 // ---------------------------------------------------------------------------------------------
