@@ -25,7 +25,7 @@ add_executable(landscape-los landscape_los_main.cpp)
 target_link_libraries(landscape-los PRIVATE guidance_apps_common guidance::optimizers CLI11::CLI11)
 install(TARGETS landscape-los RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(voyage voyage_main.cpp voyage_analyse.cpp voyage_synth.cpp voyage_store.cpp)
+add_executable(voyage voyage_main.cpp voyage_analyse.cpp voyage_synth.cpp voyage_stats.cpp voyage_store.cpp)
 target_link_libraries(voyage PRIVATE guidance_apps_common guidance::voyage guidance::voyage_analysis yaml-cpp CLI11::CLI11)
 target_compile_options(voyage PRIVATE -Wall -Wextra)
 install(TARGETS voyage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -24,6 +24,7 @@
 #include "run_guarded.hpp"
 #include "voyage_analyse.hpp"
 #include "voyage_store.hpp"
+#include "voyage_stats.hpp"
 #include "voyage_synth.hpp"
 
 using namespace guidance;
@@ -334,9 +335,12 @@ int main(int argc, char** argv) {
   CLI::App* analyse = apps::add_analyse_command(app, an);
   apps::SynthFlags sy;
   CLI::App* synth = apps::add_synth_command(app, sy);
+  apps::StatsFlags st;
+  CLI::App* stats = apps::add_stats_command(app, st);
   CLI11_PARSE(app, argc, argv);
   if (*analyse) return apps::run_guarded("voyage", [&] { return apps::run_analyse(an); });
   if (*synth) return apps::run_guarded("voyage", [&] { return apps::run_synth(sy); });
+  if (*stats) return apps::run_guarded("voyage", [&] { return apps::run_stats(st); });
   if (*bench) return apps::run_guarded("voyage", [&] { return run_bench(b); });
   return apps::run_guarded("voyage", [&] { return run_decode(f); });
 }

@@ -33,6 +33,7 @@ add_library(guidance_voyage_analysis STATIC
   src/analysis/tracks.cpp
   src/analysis/encounters.cpp
   src/analysis/analysis_outputs.cpp
+  src/analysis/fleet_statistics.cpp
   src/synth/vdr_writer.cpp
   src/store/observation_store.cpp)
 add_library(guidance::voyage_analysis ALIAS guidance_voyage_analysis)

@@ -85,6 +85,42 @@ PY
 check "fit-nomoto on the log's own_steering.csv gives back K and T within 5 %" "$fit" a/own_steering.csv --json fit.json --quiet
 check "K = 0.185 1/s and T = 107.3 s within 5 %" pyc fit.json "abs(d['K_per_s'] / 0.185 - 1) < 0.05 and abs(d['T_s'] / 107.3 - 1) < 0.05"
 
+# Statistics per ship (voyage stats): a second ship (another MMSI) on the same manoeuvre, and a
+# second voyage of the first; one table per ship, the first pooling its two runs.
+run 0 synth --own-csv run.csv --own-mmsi 257000002 --target 219000002,9000,150,180,6,120 --out log2.nmea --quiet
+run 0 analyse log2.nmea --own-length-m 200 --config wide.yaml --out b --no-plots --no-replay --quiet
+run 0 synth --own-csv run.csv --target 219000003,9000,150,180,6,120 --noise-m 1 --seed 3 --out log3.nmea --quiet
+run 0 analyse log3.nmea --own-length-m 161 --config wide.yaml --out a2 --no-plots --no-replay --quiet
+run 0 stats a b a2 --out fleet --quiet
+check_files_written "stats" fleet fleet_statistics.json fleet_statistics.csv fleet_report.md
+check "stats: one entry per ship, runs of one MMSI pooled, figures as each run has them" python3 - <<'PY'
+import csv, json
+d = json.load(open("fleet/fleet_statistics.json"))
+ships = {s["ship"]: s for s in d["ships"]}
+assert list(ships) == ["MMSI 257000001", "MMSI 257000002"], list(ships)
+one, two = ships["MMSI 257000001"], ships["MMSI 257000002"]
+assert one["runs"] == ["a", "a2"] and two["runs"] == ["b"], (one["runs"], two["runs"])
+assert one["length_m"] == 161 and two["length_m"] == 200
+rows = {r: list(csv.DictReader(open(f"{r}/encounters.csv"))) for r in ("a", "b", "a2")}
+assert one["encounters"] == len(rows["a"]) + len(rows["a2"]) and two["encounters"] == len(rows["b"])
+ho = next(t for t in two["statistics_by_type"] if t["encounter"] == "HO")
+run_b = next(t for t in json.load(open("b/statistics.json"))["statistics_by_type"] if t["encounter"] == "HO")
+assert ho["start_ndcpa"] == run_b["start_ndcpa"] and ho["end_ntcpa"] == run_b["end_ntcpa"], (ho, run_b)
+pooled = [float(r["start_ndcpa"]) for r in rows["a"] + rows["a2"] if r["encounter"] == "HO" and r["avoided"] == "true"]
+ho1 = next(t for t in one["statistics_by_type"] if t["encounter"] == "HO")
+assert ho1["start_ndcpa"]["n"] == len(pooled) == 2, (ho1, pooled)
+assert abs(ho1["start_ndcpa"]["mean"] - sum(pooled) / len(pooled)) < 1e-9
+PY
+check "stats: the report has one table per ship" sh -c 'grep -c "^## MMSI" fleet/fleet_report.md | grep -qx 2'
+run 105 stats a b a --out fleet-twice
+check "stats: a run given twice is refused, by name" grep -q "'a' is given twice" err.txt
+run 3 stats a missing-run --out fleet-missing
+check "stats: a missing run directory is named" grep -q "missing-run" err.txt
+cp -r a broken && echo "219000009,XX,true,,,1,2,3,4,5,6,1,2,3,4,5,6,7," >> broken/encounters.csv
+run 0 stats broken --out fleet-broken
+check "stats: a row that does not parse is reported with its line, the rest is used" \
+  sh -c 'grep -q "broken/encounters.csv: line 3: encounter .XX." err.txt && grep -q "1 rows not used" err.txt'
+
 # Faults: every corrupted line is rejected by the decoder, nothing else is; the seed fixes the log.
 run 0 synth --own-csv run.csv --target 219000001,9000,150,180,6,120 --corrupt 0.01 --seed 7 --out bad.nmea
 corrupted=$(sed -n 's/.* \([0-9]*\) corrupted.*/\1/p' err.txt)

@@ -21,10 +21,11 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 std::string num(double v) {
   if (std::isnan(v)) return "NaN";
   if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-  // std::to_chars formats as printf's %.10g does, without the locale and format parsing that made
-  // snprintf a third of a large analysis's time.
+  // std::to_chars without a precision: the shortest text that reads back as the same double (so
+  // voyage stats, reading encounters.csv back, gets the run's own figures), and no locale or format
+  // parsing (snprintf was a third of a large analysis's time).
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
 

@@ -5,6 +5,7 @@
 // The ticks are looked up here by their index k = round(t / step_s) rather than through
 // sample_at(), so that the encounters depend on the Track structs only.
 #include "voyage/analysis/encounters.hpp"
+#include "voyage/analysis/fleet_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -366,10 +367,6 @@ double median_of(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-constexpr colav::EncounterClass kClasses[] = {colav::EncounterClass::HO, colav::EncounterClass::OT,
-                                              colav::EncounterClass::SO, colav::EncounterClass::SF,
-                                              colav::EncounterClass::GW, colav::EncounterClass::ST};
-
 struct RegionBounds {
   double from_rad, to_rad;
 };
@@ -451,29 +448,9 @@ RobustSummary robust_summary(std::vector<double> values) {
 }
 
 std::vector<TypeStatistics> statistics_by_type(const EncounterResult& r) {
-  std::vector<TypeStatistics> out;
-  for (const colav::EncounterClass type : kClasses) {
-    TypeStatistics ts;
-    ts.type = type;
-    std::vector<double> start_ndcpa, start_ntcpa, end_ndcpa, end_ntcpa;
-    for (const Encounter& e : r.encounters) {
-      if (e.type != type) continue;
-      ++ts.encounters;
-      if (!e.avoided || !e.start || !e.end) continue;
-      ++ts.avoided;
-      start_ndcpa.push_back(e.start->ndcpa);
-      start_ntcpa.push_back(e.start->ntcpa);
-      end_ndcpa.push_back(e.end->ndcpa);
-      end_ntcpa.push_back(e.end->ntcpa);
-    }
-    if (ts.encounters == 0) continue;
-    ts.start_ndcpa = robust_summary(std::move(start_ndcpa));
-    ts.start_ntcpa = robust_summary(std::move(start_ntcpa));
-    ts.end_ndcpa = robust_summary(std::move(end_ndcpa));
-    ts.end_ntcpa = robust_summary(std::move(end_ntcpa));
-    out.push_back(std::move(ts));
-  }
-  return out;
+  // One implementation for a run and for a fleet of runs (fleet_statistics.cpp).
+  const std::vector<EncounterFigures> figures = figures_of(r);
+  return statistics_by_type(std::span<const EncounterFigures>(figures));
 }
 
 std::vector<DomainSector> domain_by_sector(const EncounterResult& r) {
