@@ -114,6 +114,7 @@ json options_json(const ImazuOptions& o) {
           {"replan_fraction", o.replan_fraction},
           {"replan_interval_s", o.replan_interval_s},
           {"min_hold_s", o.min_hold_s},
+          {"resume", colav::sim::to_string(o.resume)},
           {"lookahead_lengths", o.lookahead_lengths},
           {"side_threshold_m", o.side_threshold_m},
           {"return_tolerance_m", o.return_tolerance_m},
@@ -187,8 +188,10 @@ const char* kChoices =
     "  sized for one target can steer into another.\n"
     "- Manoeuvre (Yang): the fixed starboard rudder imazu.rudder_deg until the heading reaches the course, then the PD\n"
     "  holds it; a predicted pass below imazu.replan_fraction x D re-plans further to starboard (the turn is not\n"
-    "  instant). Resume: the targets that caused a plan are past their CPA, the LOS course back to the route passes\n"
-    "  everybody at >= D, and the course was held imazu.min_hold_s.\n"
+    "  instant). Resume (imazu.resume: clear-return): the LOS course back to the route passes everybody at >= D and\n"
+    "  the course was held imazu.min_hold_s (past-cpa: also every target that caused a plan is past its CPA on the\n"
+    "  commanded course; the first version's rule, which held the avoidance course through a whole slow overtaking:\n"
+    "  13 of 22 pass with it, 16 without).\n"
     "- Pass: no target inside the own ship's Fujii-Tanaka domain (ellipse 4 L x 1.6 L semi-axes about the own ship),\n"
     "  COLREG-consistent side (the first cross-track excursion beyond imazu.side_threshold_m is to starboard when any\n"
     "  target is HO or GW at t = 0, Tam & Bucknall classes; never to port otherwise), goal reached, and back on the\n"
@@ -374,7 +377,7 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
       "cases",          "start_range_m",      "route_beyond_m",  "passing_distance_m", "tcpa_trigger_s",
       "stand_on_trigger_s", "rudder_deg",     "max_course_change_deg", "course_step_deg", "replan_fraction",
       "replan_interval_s", "min_hold_s",      "lookahead_lengths", "side_threshold_m", "return_tolerance_m",
-      "rd_m",           "dt_s",               "max_duration_s",  "sample_interval_s"};
+      "rd_m",           "dt_s",               "max_duration_s",  "sample_interval_s", "resume"};
   for (const auto& kv : block) {
     const std::string k = kv.first.as<std::string>();
     const std::string key = "imazu." + k;
@@ -390,6 +393,14 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
       o.cases = cases;
       continue;
     }
+    if (k == "resume") {
+      const std::string r = v.IsScalar() ? v.as<std::string>() : std::string();
+      if (r == "clear-return") o.resume = colav::sim::ImazuResume::clear_return;
+      else if (r == "past-cpa") o.resume = colav::sim::ImazuResume::past_cpa;
+      else throw ConfigError(key, yaml_shown(v), "must be clear-return or past-cpa", src);
+      continue;
+    }
+
     const double x = yaml_number(v, key, src);
     if (k == "start_range_m") o.start_range_m = x;
     else if (k == "route_beyond_m") o.route_beyond_m = x;
@@ -444,7 +455,8 @@ CLI::App* add_imazu_command(CLI::App& app, ImazuFlags& f) {
   g->footer("Config (--config FILE, YAML): an `imazu:` block with any of cases (a list or a range {from, to, step}),\n"
             "start_range_m, route_beyond_m, passing_distance_m, tcpa_trigger_s, stand_on_trigger_s, rudder_deg,\n"
             "max_course_change_deg, course_step_deg, replan_fraction, replan_interval_s, min_hold_s, lookahead_lengths,\n"
-            "side_threshold_m, return_tolerance_m, rd_m, dt_s, max_duration_s, sample_interval_s. Examples:\n"
+            "side_threshold_m, return_tolerance_m, rd_m, dt_s, max_duration_s, sample_interval_s, resume (clear-return |\n"
+            "past-cpa). Examples:\n"
             "  colav imazu --out imazu-out\n"
             "  colav imazu --case 13 --no-plots --out case13\n");
   g->add_option("--ship", f.ship, std::string("own ship: an embedded name (") + kShipNames + ") or a ship YAML file")

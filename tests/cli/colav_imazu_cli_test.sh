@@ -89,6 +89,25 @@ run 0 imazu --config two.yaml --no-plots --no-replay --out two
 check "config cases 3..4 run" csvc two/cases.csv "[r['case'] for r in rows] == ['3', '4']"
 check "summary names the config" pyc two/summary.json "d['config'] == 'two.yaml'"
 
+# The resume rule: case 4 (a slow overtaking) gets back on the route by the goal when the way back
+# only has to pass everybody at D (the default), not when it also waits for the target to be past
+# its CPA on the avoidance course (the first version's rule, kept as imazu.resume: past-cpa).
+run 0 imazu --case 4 --no-plots --no-replay --out resume-default
+check "case 4 passes with resume clear-return" csvc resume-default/cases.csv "rows[0]['passed'] == '1'"
+check "summary names the resume rule" pyc resume-default/summary.json "d['imazu']['resume'] == 'clear-return'"
+printf 'imazu:\n  resume: past-cpa\n' > pastcpa.yaml
+run 0 imazu --case 4 --config pastcpa.yaml --no-plots --no-replay --out resume-past
+check "case 4 with past-cpa is still off the route at the goal" csvc resume-past/cases.csv \
+  "rows[0]['passed'] == '0' and 'not back on the route' in rows[0]['failures']"
+check "past-cpa resumes later, or never" python3 - <<'PY'
+import csv
+a = list(csv.DictReader(open("resume-default/cases.csv")))[0]["t_resumed_s"]
+b = list(csv.DictReader(open("resume-past/cases.csv")))[0]["t_resumed_s"]
+assert a and (not b or float(b) > float(a)), (a, b)
+PY
+printf 'imazu:\n  resume: later\n' > badresume.yaml
+check_bad_config "bad resume rule" imazu.resume bad6 imazu --config badresume.yaml --no-plots
+
 # Missing --out: a usage error (CLI11, >= 100), nothing written.
 check_missing_out imazu --no-plots
 

@@ -41,9 +41,14 @@
 // The manoeuvre (Yang's, as in encounter_run.hpp): the fixed starboard rudder rudder_rad until the
 // heading reaches the commanded course, then the PD autopilot holds it. While avoiding, a predicted
 // pass below replan_fraction x D (the turn is not instant) re-plans from the commanded course,
-// only further to starboard. Resume: every target that caused a plan is past its CPA on the
-// commanded course, the LOS course back to the route passes every target at >= D, and the course
-// has been held for min_hold_s; then LOS guidance takes over again.
+// only further to starboard. Resume (resume = clear_return, the default): the LOS course back to
+// the route passes every target at >= D, and the course has been held for min_hold_s; then LOS
+// guidance takes over again (resume = past_cpa also waits until every target that caused a plan
+// is past its CPA on the commanded course: the rule of the first version, which kept the ship on
+// its avoidance course for the whole of a slow overtaking: 13 of the 22 cases passed with it, 16
+// with clear_return). A partial return (turning back to the course nearest the LOS course that
+// passes everybody at >= D while the full way back still conflicts) was tried and left out: 15
+// pass with it, and it changed course up to 48 times in one case.
 //
 // Measured per target: least distance (refined inside each step), Fujii-Tanaka domain of the own
 // ship violated (and for how long), the target's Safe-Guard Ring entered; per case: the side of
@@ -85,6 +90,13 @@ const std::vector<ImazuCase>& imazu_cases();
 // Case `number` (1..22); std::out_of_range otherwise.
 const ImazuCase& imazu_case(int number);
 
+// When the own ship leaves its avoidance course for LOS guidance (see the header comment).
+enum class ImazuResume {
+  clear_return,  // the way back passes every target at >= D
+  past_cpa,      // and every target that caused a plan is past its CPA on the commanded course
+};
+const char* to_string(ImazuResume r);  // "clear-return", "past-cpa"
+
 struct ImazuOptions {
   std::vector<int> cases = [] {                      // which cases to run (1..22), in this order
     std::vector<int> v;
@@ -102,6 +114,7 @@ struct ImazuOptions {
   double replan_fraction = 0.9;           // re-plan while avoiding when a predicted pass < this x D
   double replan_interval_s = 10.0;        // ... at most this often [s]
   double min_hold_s = 30.0;               // hold an avoidance course at least this long [s]
+  ImazuResume resume = ImazuResume::clear_return;  // when LOS guidance takes over again (see above)
   double lookahead_lengths = 3.0;         // LOS look-ahead Delta = this x own length (proportional LOS)
   double side_threshold_m = 50.0;         // the first cross-track excursion beyond this names the turn side [m]
   double return_tolerance_m = 50.0;       // back on the route: |cross-track| below this at the goal [m]
