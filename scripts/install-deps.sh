@@ -21,10 +21,14 @@ packages=(
   clang                  # the fuzz build (libFuzzer is clang's)
   libclang-rt-14-dev     # libFuzzer, ASan and UBSan runtimes for clang 14
 )
-# Headless chromium for the replay pages' render test (colav.replay-render, which skips without
-# it): about 360 MB, so only on request (GUIDANCE_WITH_BROWSER=1), which keeps the test command
-# well inside CI's time.
-if [ "${GUIDANCE_WITH_BROWSER:-0}" = 1 ]; then packages+=(chromium); fi
+# Headless chromium for the replay pages' render test (colav.replay-render): asked for by the test
+# command (scripts/test.sh sets GUIDANCE_WITH_BROWSER=1; set it to 0 there to skip), not by the
+# main job. About 290 MB installed. Best effort: when it cannot be installed the render test skips,
+# and this says so, rather than the whole test command failing on a browser.
+browser=0
+if [ "${GUIDANCE_WITH_BROWSER:-0}" = 1 ] && ! dpkg-query -W -f='${Status}' chromium 2>/dev/null | grep -q "install ok installed"; then
+  browser=1
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -33,15 +37,23 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
+if [ ${#missing[@]} -eq 0 ] && [ "$browser" = 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present" >&2
   exit 0
 fi
 
-echo "install-deps: installing ${missing[*]}" >&2
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+if [ "$browser" = 1 ]; then
+  echo "install-deps: installing chromium (the replay render test)" >&2
+  if ! "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends chromium >/dev/null; then
+    echo "install-deps: warning: chromium could not be installed; colav.replay-render will skip" >&2
+  fi
+fi
 echo "install-deps: done" >&2

@@ -6,7 +6,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
-bash "$root/scripts/install-deps.sh"
+# The replay pages' render test needs a headless browser: installed here unless GUIDANCE_WITH_BROWSER=0.
+GUIDANCE_WITH_BROWSER=${GUIDANCE_WITH_BROWSER:-1} bash "$root/scripts/install-deps.sh"
 # The NMEA/AIS conformance tests read ../shared/corpus; where it exists they must not skip.
 if [ -d "$root/../shared/corpus" ]; then export GUIDANCE_REQUIRE_CORPUS=1; fi
 
