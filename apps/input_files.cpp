@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "guidance/config.hpp"
 
@@ -31,6 +32,36 @@ std::string read_all(const std::string& path) {
   if (f != stdin) std::fclose(f);
   if (failed) throw InputError("error while reading '" + path + "'");
   return data;
+}
+
+void for_each_line(const std::string& path, const std::function<void(std::string_view)>& on_line) {
+  check_readable(path);
+  std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError("cannot read input file '" + path + "': " + std::strerror(errno));
+  std::string carry;  // the unfinished line at the end of the last block
+  std::vector<char> buf(1 << 20);
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
+    std::string_view block(buf.data(), n);
+    std::size_t pos = 0;
+    while (true) {
+      const std::size_t nl = block.find('\n', pos);
+      if (nl == std::string_view::npos) break;
+      if (carry.empty()) {
+        on_line(block.substr(pos, nl - pos));
+      } else {
+        carry.append(block.substr(pos, nl - pos));
+        on_line(carry);
+        carry.clear();
+      }
+      pos = nl + 1;
+    }
+    carry.append(block.substr(pos));
+  }
+  const bool failed = std::ferror(f);
+  if (f != stdin) std::fclose(f);
+  if (failed) throw InputError("error while reading '" + path + "'");
+  if (!carry.empty()) on_line(carry);
 }
 
 // An input that cannot be decoded is refused before any output is created: a directory, a

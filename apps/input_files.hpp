@@ -2,7 +2,9 @@
 // any output is created.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 namespace guidance::apps {
 
@@ -10,5 +12,8 @@ namespace guidance::apps {
 void check_readable(const std::string& path);
 // The whole file (or standard input for "-") in memory.
 std::string read_all(const std::string& path);
+// The file's lines (split at '\n', the '\n' not included; a last line without one included), read
+// in blocks so that memory does not grow with the file: the same lines voyage::feed_text gives.
+void for_each_line(const std::string& path, const std::function<void(std::string_view)>& on_line);
 
 }  // namespace guidance::apps

@@ -98,13 +98,31 @@ int run_analyse(const AnalyseFlags& f) {
 
   va::ObservationCollector collector;
   for (const std::string& l : f.logs) {
-    const std::string data = read_all(l);
     collector.begin_file();
     voyage::VoyageDecoder decoder(collector);
-    voyage::feed_text(decoder, data);
+    for_each_line(l, [&](std::string_view line) { decoder.feed(line); });  // not held whole: a day is 245 MB
+    decoder.finish();
   }
-  const va::Observations obs = f.sqlite.empty() ? collector.take() : load_store(f.sqlite);
-  const va::Tracks tracks = va::build_tracks(obs, f.own_mmsi, to);
+  va::Observations obs = f.sqlite.empty() ? collector.take() : load_store(f.sqlite);
+  // Encounters are found target by target as the tracks are built, and a target without one is
+  // thinned to its map outline at once (what tracks.geojson draws of it): memory then holds the
+  // full 1 s track only of the own ship and of the targets met.
+  std::optional<va::EncounterFinder> finder;
+  const auto config_error = [&](const std::invalid_argument& e) {
+    return ConfigError("analysis", "", e.what(), f.config.empty() ? "defaults" : f.config);
+  };
+  const va::Tracks tracks = [&] {
+    try {
+      return va::build_tracks(obs, f.own_mmsi, to, [&](const va::Track& own, va::Track& target) {
+        if (own.segments.empty()) return va::thin_track(target);  // no encounter is possible
+        if (!finder) finder.emplace(own, eo, to.step_s);
+        if (finder->add(target) == 0) va::thin_track(target);
+      });
+    } catch (const std::invalid_argument& e) {
+      throw config_error(e);
+    }
+  }();
+  std::vector<va::AisPosition>().swap(obs.ais);  // in the tracks now; the outputs need only its count
 
   va::AnalysisRun run;
   run.logs = f.sqlite.empty() ? f.logs : std::vector<std::string>{"sqlite:" + f.sqlite};
@@ -122,9 +140,10 @@ int run_analyse(const AnalyseFlags& f) {
     enc.counts.targets = tracks.targets.size();
   } else {
     try {
-      enc = va::find_encounters(tracks, eo, to.step_s);
+      if (!finder) finder.emplace(tracks.own, eo, to.step_s);  // no target at all
+      enc = std::move(*finder).finish();
     } catch (const std::invalid_argument& e) {
-      throw ConfigError("analysis", "", e.what(), f.config.empty() ? "defaults" : f.config);
+      throw config_error(e);
     }
     if (!enc.encounters.empty() && std::isnan(enc.own_length_m))
       warnings.push_back("no own-ship length (no AIS static length in the log): NDCPA and NTCPA are NaN; give --own-length-m");

@@ -528,3 +528,24 @@ TEST_CASE("build_tracks: two ships on one MMSI are reported, not merged into one
   for (const auto& seg : tracks.targets[0].segments)
     for (const auto& smp : seg.samples) CHECK(smp.east_m == Approx(500.0).margin(1e-3));
 }
+
+TEST_CASE("the frame's inverse is exact far from the origin too (a day's voyage: hundreds of km)", "[voyage][tracks][frame]") {
+  // to_geodetic solves the frame's vertical against the ellipsoid in one step; the round trip
+  // through to_local must close to a micrometre at any range a voyage reaches.
+  for (const auto [lat0, lon0] : {std::pair{58.0, 10.0}, std::pair{-33.9, 18.4}, std::pair{0.0, 179.9}, std::pair{71.0, -8.0}}) {
+    const va::LocalFrame f(lat0, lon0);
+    for (double range : {1.0, 1e3, 1e5, 3e5, 7e5}) {
+      for (int bearing_deg = 0; bearing_deg < 360; bearing_deg += 45) {
+        const double n = range * std::cos(bearing_deg * kDeg), e = range * std::sin(bearing_deg * kDeg);
+        const va::LocalFrame::LatLon ll = f.to_geodetic(n, e);
+        const va::LocalFrame::NorthEast back = f.to_local(ll.lat_deg, ll.lon_deg);
+        INFO("origin " << lat0 << ", " << lon0 << ", range " << range << ", bearing " << bearing_deg);
+        CHECK(std::abs(back.north_m - n) < 1e-6);
+        CHECK(std::abs(back.east_m - e) < 1e-6);
+      }
+    }
+  }
+  const va::LocalFrame f(58.0, 10.0);
+  CHECK(f.to_geodetic(0.0, 0.0).lat_deg == Approx(58.0).margin(1e-12));
+  CHECK(std::isnan(f.to_geodetic(std::nan(""), 0.0).lat_deg));
+}

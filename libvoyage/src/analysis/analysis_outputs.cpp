@@ -137,27 +137,34 @@ std::string tracks_geojson(const Tracks& t) {
     auto add = [&](const Track& tr) {
       // The own track at every tick; a target's at most one vertex per 10 s (and its last): a
       // chart needs no more, and the file stays in proportion to the voyage, not to the clock.
-      const std::size_t every = tr.own ? 1 : 10;
-      for (const TrackSegment& s : tr.segments) {
-        if (s.samples.size() < 2) continue;  // a LineString needs two positions
+      // A thinned target (thin_track) already holds these vertices as its outline.
+      std::vector<TrackOutline> thinned;
+      const std::vector<TrackOutline>* lines = &tr.outline;
+      if (tr.outline.empty()) {
+        Track copy;
+        copy.segments = tr.segments;
+        thin_track(copy, tr.own ? 1 : 10);
+        thinned = std::move(copy.outline);
+        lines = &thinned;
+      }
+      for (const TrackOutline& s : *lines) {
+        if (s.samples < 2) continue;  // a LineString needs two positions
         o += first_feature ? "\n" : ",\n";
         first_feature = false;
         o += "{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": [";
-        for (std::size_t k = 0; k < s.samples.size(); k += every) {
-          const std::size_t idx = (k + every >= s.samples.size()) ? s.samples.size() - 1 : k;
-          const TrackSample& x = s.samples[idx];
+        for (std::size_t k = 0; k < s.vertices.size(); ++k) {
+          const TrackSample& x = s.vertices[k];
           const LocalFrame::LatLon g = t.frame->to_geodetic(x.north_m, x.east_m);
           o += k ? ", [" : "[";
           o += fixed_text(g.lon_deg, 7);
           o += ", ";
           o += fixed_text(g.lat_deg, 7);
           o += ']';
-          if (idx == s.samples.size() - 1) break;
         }
         o += "]}, \"properties\": {\"mmsi\": " + std::to_string(tr.mmsi) + ", \"own\": " + (tr.own ? "true" : "false") +
              ", \"name\": " + json_string(name_of(tr)) + ", \"source\": " + json_string(tr.source) + ", \"start_utc\": \"" +
-             iso_utc(s.samples.front().t) + "\", \"end_utc\": \"" + iso_utc(s.samples.back().t) +
-             "\", \"samples\": " + std::to_string(s.samples.size()) + "}}";
+             iso_utc(s.vertices.front().t) + "\", \"end_utc\": \"" + iso_utc(s.vertices.back().t) +
+             "\", \"samples\": " + std::to_string(s.samples) + "}}";
       }
     };
     add(t.own);
@@ -200,16 +207,15 @@ nlohmann::json statistics_json(const AnalysisRun& run, const Observations& obs, 
   for (const auto& [k, v] : obs.counts.unused) unused[k] = v;
   nlohmann::json targets = nlohmann::json::array();
   auto track_json = [](const Track& tr) {
-    std::size_t samples = 0;
-    for (const TrackSegment& s : tr.segments) samples += s.samples.size();
+    // From the counts, which a thinned track keeps (its segments are gone, see thin_track).
     return nlohmann::json{{"mmsi", tr.mmsi},
                           {"source", tr.source},
                           {"raw", tr.counts.raw},
                           {"duplicates", tr.counts.duplicates},
                           {"outliers", tr.counts.outliers},
                           {"gaps", tr.counts.gaps},
-                          {"segments", tr.segments.size()},
-                          {"samples", samples},
+                          {"segments", tr.counts.segments},
+                          {"samples", tr.counts.samples},
                           {"length_m", jnum(tr.statics ? tr.statics->length_m : kNaN)}};
   };
   for (const Track& tr : t.targets) targets.push_back(track_json(tr));
@@ -265,7 +271,7 @@ nlohmann::json statistics_json(const AnalysisRun& run, const Observations& obs, 
             {"rates", obs.rates.size()},
             {"rudders", obs.rudders.size()},
             {"speeds", obs.speeds.size()},
-            {"ais_positions", obs.ais.size()},
+            {"ais_positions", obs.counts.ais_positions},
             {"ais_statics", obs.statics.size()}}},
           {"targets", targets},
           {"encounters",

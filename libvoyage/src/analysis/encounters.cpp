@@ -82,12 +82,12 @@ struct OwnLength {
   std::string note;
 };
 
-OwnLength own_length(const Tracks& tracks, const EncounterOptions& o) {
+OwnLength own_length(const Track& own, const EncounterOptions& o) {
   if (!std::isnan(o.own_length_m)) return {o.own_length_m, "L_own " + number(o.own_length_m) + " m from own_length_m"};
   // Without a length the geometry still stands; only the normalised figures cannot be formed.
-  if (!tracks.own.statics || !(std::isfinite(tracks.own.statics->length_m) && tracks.own.statics->length_m > 0.0))
+  if (!own.statics || !(std::isfinite(own.statics->length_m) && own.statics->length_m > 0.0))
     return {kNaN, "no own-ship length (own_length_m not set, no AIS static length): NDCPA and NTCPA are NaN"};
-  const double len = tracks.own.statics->length_m;
+  const double len = own.statics->length_m;
   return {len, "L_own " + number(len) + " m from the own ship's AIS static data"};
 }
 
@@ -394,39 +394,69 @@ double middle_bearing(const RegionBounds& b) {
 
 }  // namespace
 
-EncounterResult find_encounters(const Tracks& tracks, const EncounterOptions& options, double step_s) {
-  validate(options, step_s);
-  const OwnLength length = own_length(tracks, options);
+struct EncounterFinder::Impl {
+  EncounterOptions options;
+  double step_s;
+  OwnLength length;
+  TickIndex own;
   EncounterResult result;
-  result.own_length_m = length.m;
-  result.notes.push_back(length.note);
-
-  const TickIndex own = index_ticks(tracks.own, step_s);
-  if (own.empty()) result.notes.push_back("the own track has no samples: no encounters");
   std::uint64_t unusable = 0;
-  for (const Track& target : tracks.targets) {
-    const TickIndex ticks = index_ticks(target, step_s);
-    if (ticks.empty()) continue;
-    ++result.counts.targets;
-    RunScan scan = scan_runs(own, ticks, length.m, options);
-    unusable += scan.unusable_ticks;
-    if (scan.runs.empty()) ++result.counts.targets_never_in_range;
-    for (Run& run : scan.runs) {
-      if (run.duration_s() + kTimeSlackS < options.min_duration_s) {
-        ++result.counts.short_runs;
-        continue;
-      }
-      result.encounters.push_back(make_encounter(target.mmsi, std::move(run), options, step_s));
+};
+
+EncounterFinder::EncounterFinder(const Track& own, const EncounterOptions& options, double step_s)
+    : impl_(std::make_unique<Impl>()) {
+  validate(options, step_s);
+  Impl& f = *impl_;
+  f.options = options;
+  f.step_s = step_s;
+  f.length = own_length(own, options);
+  f.result.own_length_m = f.length.m;
+  f.result.notes.push_back(f.length.note);
+  f.own = index_ticks(own, step_s);
+  if (f.own.empty()) f.result.notes.push_back("the own track has no samples: no encounters");
+}
+
+EncounterFinder::~EncounterFinder() = default;
+EncounterFinder::EncounterFinder(EncounterFinder&&) noexcept = default;
+EncounterFinder& EncounterFinder::operator=(EncounterFinder&&) noexcept = default;
+
+std::size_t EncounterFinder::add(const Track& target) {
+  Impl& f = *impl_;
+  const TickIndex ticks = index_ticks(target, f.step_s);
+  if (ticks.empty()) return 0;
+  ++f.result.counts.targets;
+  RunScan scan = scan_runs(f.own, ticks, f.length.m, f.options);
+  f.unusable += scan.unusable_ticks;
+  if (scan.runs.empty()) ++f.result.counts.targets_never_in_range;
+  std::size_t found = 0;
+  for (Run& run : scan.runs) {
+    if (run.duration_s() + kTimeSlackS < f.options.min_duration_s) {
+      ++f.result.counts.short_runs;
+      continue;
     }
+    f.result.encounters.push_back(make_encounter(target.mmsi, std::move(run), f.options, f.step_s));
+    ++found;
   }
+  return found;
+}
+
+EncounterResult EncounterFinder::finish() && {
+  Impl& f = *impl_;
+  EncounterResult result = std::move(f.result);
   // Targets come by MMSI; a stable sort keeps that order among encounters starting together.
   std::stable_sort(result.encounters.begin(), result.encounters.end(), [](const Encounter& a, const Encounter& b) {
     return a.series.front().t < b.series.front().t;
   });
-  if (unusable > 0)
-    result.notes.push_back(std::to_string(unusable) +
+  if (f.unusable > 0)
+    result.notes.push_back(std::to_string(f.unusable) +
                            " common ticks skipped: a sample without a finite position, course or speed");
   return result;
+}
+
+EncounterResult find_encounters(const Tracks& tracks, const EncounterOptions& options, double step_s) {
+  EncounterFinder finder(tracks.own, options, step_s);
+  for (const Track& target : tracks.targets) finder.add(target);
+  return std::move(finder).finish();
 }
 
 RobustSummary robust_summary(std::vector<double> values) {

@@ -558,6 +558,7 @@ void ObservationCollector::begin_file() { impl_->open = false; }
 
 Observations ObservationCollector::take() {
   Observations out = std::move(impl_->out);
+  out.counts.ais_positions = out.ais.size();
   impl_ = std::make_unique<Impl>(impl_->options);
   return out;
 }

@@ -1,7 +1,9 @@
 // Tracks on a common clock (see tracks.hpp).
 #include "voyage/analysis/tracks.hpp"
 
+#include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
+#include <GeographicLib/Math.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -18,12 +20,30 @@ namespace voyage::analysis {
 
 struct LocalFrame::Impl {
   GeographicLib::LocalCartesian lc;
+  // For to_geodetic: the origin in earth-centred, earth-fixed coordinates and the frame's east,
+  // north and up axes there (the rotation LocalCartesian applies), and WGS84's 1/a^2, 1/b^2.
+  double origin[3], east[3], north[3], up[3];
+  double w[3];
+
+  Impl(double lat_deg, double lon_deg) : lc(lat_deg, lon_deg, 0.0) {
+    const GeographicLib::Geocentric& earth = GeographicLib::Geocentric::WGS84();
+    earth.Forward(lat_deg, lon_deg, 0.0, origin[0], origin[1], origin[2]);
+    double sp = 0.0, cp = 0.0, sl = 0.0, cl = 0.0;
+    GeographicLib::Math::sincosd(lat_deg, sp, cp);
+    GeographicLib::Math::sincosd(lon_deg, sl, cl);
+    const double e[3] = {-sl, cl, 0.0}, n[3] = {-sp * cl, -sp * sl, cp}, u[3] = {cp * cl, cp * sl, sp};
+    const double a = earth.EquatorialRadius(), b = a * (1.0 - earth.Flattening());
+    for (int i = 0; i < 3; ++i) {
+      east[i] = e[i];
+      north[i] = n[i];
+      up[i] = u[i];
+      w[i] = 1.0 / (i < 2 ? a * a : b * b);
+    }
+  }
 };
 
 LocalFrame::LocalFrame(double origin_lat_deg, double origin_lon_deg)
-    : impl_(std::make_unique<Impl>(Impl{GeographicLib::LocalCartesian(origin_lat_deg, origin_lon_deg, 0.0)})),
-      lat0_(origin_lat_deg),
-      lon0_(origin_lon_deg) {}
+    : impl_(std::make_unique<Impl>(origin_lat_deg, origin_lon_deg)), lat0_(origin_lat_deg), lon0_(origin_lon_deg) {}
 
 LocalFrame::~LocalFrame() = default;
 
@@ -47,20 +67,27 @@ LocalFrame::NorthEast LocalFrame::to_local(double lat_deg, double lon_deg) const
 
 LocalFrame::LatLon LocalFrame::to_geodetic(double north_m, double east_m) const {
   // to_local drops z, so its inverse is the point of the ellipsoid straight below (north, east) in
-  // the frame. Reverse(x, y, 0) would not do: the plane lies above the ellipsoid (7.7 m at 10 km)
-  // and the vertical there is tilted from the plane's, so that point is about a centimetre off.
-  // Iterate on z instead: each pass drops the point onto the ellipsoid and takes its z; the height
-  // left shrinks by about (range / earth radius)^2 per pass. Starting from the sphere's drop
-  // -(n^2 + e^2)/(2R) instead of 0 leaves centimetres instead of metres for the first pass, so a
-  // point 20 km out converges in two passes instead of three (the GeoJSON writes many of them).
-  constexpr double kMeanRadiusM = 6371008.8;
-  double z = -(north_m * north_m + east_m * east_m) / (2.0 * kMeanRadiusM), lat = 0.0, lon = 0.0, h = 0.0;
-  for (int pass = 0; pass < 8; ++pass) {
-    impl_->lc.Reverse(east_m, north_m, z, lat, lon, h);
-    if (!(std::abs(h) > 1e-7)) break;  // 0.1 um; also stops on NaN
-    double x = 0.0, y = 0.0;
-    impl_->lc.Forward(lat, lon, 0.0, x, y, z);
+  // the frame: on the frame's vertical line P0 + z*up, with P0 = origin + east*e + north*n in
+  // earth-centred coordinates, the root nearest 0 of the ellipsoid's quadratic
+  //   A z^2 + 2 B z + C = 0,  A = up.W.up,  B = P0.W.up,  C = P0.W.P0 - 1,  W = diag(1/a^2, 1/a^2, 1/b^2),
+  // taken as z = -C / (B + sqrt(B^2 - A C)) (no cancellation), then one geocentric inverse. Exact
+  // up to rounding (C's cancellation costs about 1e-16 of the earth's radius: 1e-9 m); it replaced
+  // an iteration of the frame's inverse whose passes grew with the distance from the origin (a
+  // day's voyage spent a third of its time there, writing the GeoJSON).
+  const Impl& f = *impl_;
+  double p0[3];
+  for (int i = 0; i < 3; ++i) p0[i] = f.origin[i] + east_m * f.east[i] + north_m * f.north[i];
+  double A = 0.0, B = 0.0, C = -1.0;
+  for (int i = 0; i < 3; ++i) {
+    A += f.up[i] * f.up[i] * f.w[i];
+    B += p0[i] * f.up[i] * f.w[i];
+    C += p0[i] * p0[i] * f.w[i];
   }
+  const double disc = B * B - A * C;
+  if (!(disc >= 0.0) || !(B > 0.0)) return {kNaN, kNaN};  // the vertical misses the earth (beyond a quarter of it), or NaN in
+  const double z = -C / (B + std::sqrt(disc));
+  double lat = 0.0, lon = 0.0, h = 0.0;
+  GeographicLib::Geocentric::WGS84().Reverse(p0[0] + z * f.up[0], p0[1] + z * f.up[1], p0[2] + z * f.up[2], lat, lon, h);
   return {lat, lon};
 }
 
@@ -252,6 +279,9 @@ TrackSample interpolate(const LocalPoint& a, const LocalPoint& b, double t) {
 std::vector<TrackSample> resample(const std::vector<LocalPoint>& run, double step) {
   std::vector<TrackSample> out;
   const auto [k0, k1] = tick_range(run.front().t, run.back().t, step);
+  // Sized once: a day's target track is 86 400 samples, and growing it by doubling copied and
+  // page-faulted it several times over (a day of 500 targets spent a third of its time in the kernel).
+  if (k1 >= k0) out.reserve(static_cast<std::size_t>(k1 - k0 + 1));
   std::size_t i = 0;
   for (std::int64_t k = k0; k <= k1; ++k) {
     const double t = static_cast<double>(k) * step;
@@ -283,6 +313,8 @@ Built build(std::vector<RawPoint> points, const LocalFrame& frame, double max_ga
   // gaps = segments - 1 of the track as returned: a run dropped for want of a tick leaves one hole
   // where there were two gaps, and a caller sees only the holes (the dropped runs go in the notes).
   b.track.counts.gaps = b.track.segments.empty() ? 0 : b.track.segments.size() - 1;
+  b.track.counts.segments = b.track.segments.size();
+  for (const TrackSegment& seg : b.track.segments) b.track.counts.samples += seg.samples.size();
   return b;
 }
 
@@ -439,8 +471,10 @@ void build_own(Tracks& out, const Observations& obs, const OwnSource& own, const
 }
 
 void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint32_t> own_mmsi,
-                   const TrackOptions& options) {
-  std::map<std::uint32_t, std::vector<RawPoint>> by_mmsi;  // ascending MMSI
+                   const TrackOptions& options, const TargetHook& on_target) {
+  // Indices into obs.ais, not copies of the points: each target's points are made only while its
+  // track is built (a day of 500 targets is 4.3 million reports).
+  std::map<std::uint32_t, std::vector<std::size_t>> by_mmsi;  // ascending MMSI, input order within
   // The own ship is --own-mmsi, else the VDO sender. With --own-mmsi naming another ship, the
   // logging ship (the VDO sender) is one of the targets that ship met; otherwise its VDO reports,
   // and any VDM report of its own MMSI, are the own ship and never a target.
@@ -448,9 +482,13 @@ void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint
   for (const AisPosition& a : obs.ais) {
     if (own && a.mmsi == *own) continue;
     if (a.own_ship && !own_mmsi) continue;
-    by_mmsi[a.mmsi].push_back(raw_from(a));
+    by_mmsi[a.mmsi].push_back(static_cast<std::size_t>(&a - obs.ais.data()));
   }
-  for (auto& [mmsi, points] : by_mmsi) {
+  for (auto& [mmsi, indices] : by_mmsi) {
+    std::vector<RawPoint> points;
+    points.reserve(indices.size());
+    for (const std::size_t i : indices) points.push_back(raw_from(obs.ais[i]));
+    std::vector<std::size_t>().swap(indices);
     Built b = build(std::move(points), *out.frame, options.max_gap_s, options);
     if (b.track.segments.empty()) {
       out.notes.push_back("target MMSI " + std::to_string(mmsi) + " dropped, no sample on the clock: " + counts_text(b));
@@ -465,6 +503,7 @@ void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint
     b.track.mmsi = mmsi;
     b.track.source = obs.vdo_mmsi && mmsi == *obs.vdo_mmsi ? "AIS VDO (the logging ship)" : "AIS VDM";
     b.track.statics = statics_of(obs, mmsi);
+    if (on_target) on_target(out.own, b.track);
     out.targets.push_back(std::move(b.track));
   }
   out.notes.push_back("targets: " + std::to_string(out.targets.size()) + " tracks of " + std::to_string(by_mmsi.size()) +
@@ -480,13 +519,30 @@ Track build_track(std::vector<RawPoint> points, const LocalFrame& frame, double 
   return build(std::move(points), frame, max_gap_s, options).track;
 }
 
-Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mmsi, const TrackOptions& options) {
+Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mmsi, const TrackOptions& options,
+                    const TargetHook& on_target) {
   check_options(options);
   Tracks out;
   const OwnSource own = choose_own(obs, own_mmsi, options, out.notes);
   build_own(out, obs, own, options);
-  if (out.frame) build_targets(out, obs, own.mmsi, options);
+  if (out.frame) build_targets(out, obs, own.mmsi, options, on_target);
   return out;
+}
+
+void thin_track(Track& track, std::size_t every) {
+  if (every == 0) every = 1;
+  for (TrackSegment& seg : track.segments) {
+    TrackOutline o;
+    o.samples = seg.samples.size();
+    for (std::size_t k = 0; k < seg.samples.size(); k += every) {
+      const std::size_t idx = k + every >= seg.samples.size() ? seg.samples.size() - 1 : k;
+      o.vertices.push_back(seg.samples[idx]);
+      if (idx == seg.samples.size() - 1) break;
+    }
+    track.outline.push_back(std::move(o));
+  }
+  track.segments.clear();
+  track.segments.shrink_to_fit();
 }
 
 const TrackSample* sample_at(const Track& track, UtcSeconds t, double step_s) {

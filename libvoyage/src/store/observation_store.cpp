@@ -573,6 +573,7 @@ va::Observations merge_files(std::vector<va::Observations>& files) {
   out.rudders = merge_member(files, &va::Observations::rudders);
   out.speeds = merge_member(files, &va::Observations::speeds);
   out.ais = merge_member(files, &va::Observations::ais);
+  out.counts.ais_positions = out.ais.size();
   return out;
 }
 

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,6 +90,23 @@ struct EncounterResult {
 // own_length_m NaN and no static length on the own track, own_length_m is NaN in the result, NDCPA
 // and NTCPA are NaN and a note says so (the geometry does not need the length).
 EncounterResult find_encounters(const Tracks& tracks, const EncounterOptions& options, double step_s);
+
+// The same, one target at a time (find_encounters is this over tracks.targets): voyage analyse
+// adds each target as build_tracks makes it and thins those without encounters at once. The own
+// track must outlive the finder. Throws as find_encounters for bad options.
+class EncounterFinder {
+ public:
+  EncounterFinder(const Track& own, const EncounterOptions& options, double step_s);
+  ~EncounterFinder();
+  EncounterFinder(EncounterFinder&&) noexcept;
+  EncounterFinder& operator=(EncounterFinder&&) noexcept;
+  std::size_t add(const Track& target);  // the target's encounters (kept inside the finder)
+  EncounterResult finish() &&;           // every encounter by start time, counts and notes
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Mean, median and standard deviation (sample, n - 1) after dropping the values with |z| >= 2
 // (z from the mean and standard deviation of all the values), as seed 002's tables. NaN values are

@@ -101,6 +101,8 @@ struct ObservationCounts {
   std::uint64_t no_time = 0;              // dropped: no time known yet (rule 5)
   std::uint64_t no_position = 0;          // dropped: a fix or AIS report without a valid position (void RMC, lat 91)
   std::uint64_t time_backwards = 0;       // clock jumps backwards beyond max_backward_s
+  std::uint64_t ais_positions = 0;        // AIS position reports collected (ais.size() when taken; kept
+                                          // when a caller frees `ais` after building the tracks)
   std::map<std::string, std::uint64_t> unused;  // formatter ("MTW", "AIS type 4") -> records not needed here
 };
 

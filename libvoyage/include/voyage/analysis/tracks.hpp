@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -71,6 +72,15 @@ struct TrackCounts {
   std::uint64_t duplicates = 0;  // dropped: same time as the point before
   std::uint64_t outliers = 0;    // dropped: implied speed above max_speed_mps
   std::uint64_t gaps = 0;        // gaps longer than max_gap_s (segments - 1)
+  std::uint64_t segments = 0;    // segments on the clock
+  std::uint64_t samples = 0;     // clock ticks in them (both kept when the track is thinned)
+};
+
+// A segment drawn with fewer vertices: its samples at every k-th tick and its last (not
+// consecutive ticks: for maps and plots, not for sample_at).
+struct TrackOutline {
+  std::vector<TrackSample> vertices;
+  std::size_t samples = 0;  // clock ticks of the segment it stands for
 };
 
 struct Track {
@@ -80,7 +90,15 @@ struct Track {
   TrackCounts counts;
   std::optional<AisStatic> statics;
   std::string source;            // "GPS (RMC, GGA)", "AIS VDO", "AIS VDM"
+  // A thinned track (thin_track): segments is empty and this is the track for drawing. Empty
+  // otherwise.
+  std::vector<TrackOutline> outline;
 };
+
+// Replaces the track's segments by their outline, one vertex per `every` ticks and each segment's
+// last (what tracks.geojson draws of a target). voyage analyse thins every target that has no
+// encounter as soon as it is built, so that a day of 500 targets does not hold 43 million samples.
+void thin_track(Track& track, std::size_t every = 10);
 
 struct TrackOptions {
   double step_s = 1.0;            // the common clock's step [s]
@@ -99,8 +117,13 @@ struct Tracks {
   std::vector<std::string> notes;   // what was missing, chosen or dropped, for the report
 };
 
+// Called with each target's track as soon as it is built (targets by ascending MMSI), before it is
+// stored, with the own track already complete: a caller may find its encounters there and thin it.
+using TargetHook = std::function<void(const Track& own, Track& target)>;
+
 // The own ship (MMSI `own_mmsi`, else the VDO sender) and every other MMSI's track.
-Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mmsi, const TrackOptions& options);
+Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mmsi, const TrackOptions& options,
+                    const TargetHook& on_target = {});
 
 // The sample of `track` at clock time t (exact tick), if a segment holds it.
 const TrackSample* sample_at(const Track& track, UtcSeconds t, double step_s);
