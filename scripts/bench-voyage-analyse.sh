@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Measures `voyage analyse` end to end (read, decode, tracks, encounters, outputs) on synthesised
 # logs: one hour of the own ship at 1 Hz with N targets reporting every 10 s (voyage synth), for
-# N = 50, 200, 500, and reports wall time, records per second and peak memory (GNU time's maximum
-# resident set). Issue 13 asks for a day with 500 targets (about 4.4 million AIS messages) in
-# under 10 s with memory bounded by the targets; this measures an hour and says what a day would
-# take at the measured rate. Writes results/voyage-decode/voyage-analyse-bench-DATE.json.
+# N = 50, 200, 500, then the day issue 13 names (24 h, 500 targets, 4.3 million AIS reports, a
+# 245 MB log; needs about 3 GB of memory and 1 GB of temporary disk), and reports wall time, lines
+# per second and peak memory (GNU time's maximum resident set). Writes
+# results/voyage-decode/voyage-analyse-bench-DATE.json.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/install-deps.sh"
@@ -20,44 +20,55 @@ route: {waypoints_m: [[0, 0], [100000, 0]]}
 initial: {y_m: 0.0}
 simulation: {dt_s: 1.0, horizon_s: 3600}
 YAML
-"$bin/sim-los" --config "$tmp/hour.yaml" --csv "$tmp/own.csv" --quiet --json /dev/null
+"$bin/sim-los" --config "$tmp/hour.yaml" --csv "$tmp/own-3600.csv" --quiet --json /dev/null
+# The day the issue names: the same ship for 24 h on a 1000 km leg.
+sed 's/horizon_s: 3600/horizon_s: 86400/; s/100000, 0/1000000, 0/' "$tmp/hour.yaml" > "$tmp/day.yaml"
+"$bin/sim-los" --config "$tmp/day.yaml" --csv "$tmp/own-86400.csv" --quiet --json /dev/null
 out="$root/results/voyage-decode/voyage-analyse-bench-$(date -u +%F).json"
 echo "[" > "$tmp/rows.json"
 first=1
-for n in 50 200 500; do
-  # Targets spread over 20 km around the own ship's hour-long track, on random courses (seeded).
-  mapfile -t targets < <(python3 - "$n" <<'PY'
+# bench_one N SECONDS: N targets over the own ship's SECONDS-long run; one JSON row.
+bench_one() {
+  local n=$1 secs=$2 north=$(( $2 * 8 + 10000 ))
+  # Targets spread along the own ship's track (it makes about 7.7 m/s) and 10 km either side of it,
+  # on random courses (seeded).
+  mapfile -t targets < <(python3 - "$n" "$north" <<'PY'
 import random, sys
 rng = random.Random(42)
 for i in range(int(sys.argv[1])):
-    print(f"--target={300000000 + i},{rng.uniform(-10000, 40000):.0f},{rng.uniform(-10000, 10000):.0f},{rng.uniform(0, 360):.1f},{rng.uniform(0, 9):.2f},{rng.uniform(20, 300):.0f}")
+    print(f"--target={300000000 + i},{rng.uniform(-10000, int(sys.argv[2])):.0f},{rng.uniform(-10000, 10000):.0f},{rng.uniform(0, 360):.1f},{rng.uniform(0, 9):.2f},{rng.uniform(20, 300):.0f}")
 PY
   )
-  "$bin/voyage" synth --own-csv "$tmp/own.csv" "${targets[@]}" --out "$tmp/log-$n.nmea" --quiet
-  lines=$(wc -l < "$tmp/log-$n.nmea")
-  bytes=$(stat -c %s "$tmp/log-$n.nmea")
-  /usr/bin/time -f "%e %M" -o "$tmp/time-$n" "$bin/voyage" analyse "$tmp/log-$n.nmea" --own-length-m 161 \
-    --out "$tmp/out-$n" --no-plots --no-replay --quiet
-  read -r wall rss_kb < "$tmp/time-$n"
-  encounters=$(($(wc -l < "$tmp/out-$n/encounters.csv") - 1))
+  local log="$tmp/log-$n-$secs.nmea"
+  "$bin/voyage" synth --own-csv "$tmp/own-$secs.csv" "${targets[@]}" --out "$log" --quiet
+  local lines bytes wall rss_kb encounters
+  lines=$(wc -l < "$log")
+  bytes=$(stat -c %s "$log")
+  /usr/bin/time -f "%e %M" -o "$tmp/time" "$bin/voyage" analyse "$log" --own-length-m 161 \
+    --out "$tmp/out-$n-$secs" --no-plots --no-replay --quiet
+  read -r wall rss_kb < "$tmp/time"
+  encounters=$(($(wc -l < "$tmp/out-$n-$secs/encounters.csv") - 1))
   [ $first = 1 ] || echo "," >> "$tmp/rows.json"
   first=0
-  python3 - "$n" "$lines" "$bytes" "$wall" "$rss_kb" "$encounters" >> "$tmp/rows.json" <<'PY'
+  python3 - "$n" "$secs" "$lines" "$bytes" "$wall" "$rss_kb" "$encounters" >> "$tmp/rows.json" <<'PY'
 import json, sys
-n, lines, size, wall, rss, enc = int(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]), int(sys.argv[5]), int(sys.argv[6])
-ais = n * 360  # one report every 10 s for an hour
-print(json.dumps({"targets": n, "log_lines": lines, "log_bytes": size, "ais_reports": ais, "wall_s": wall,
-                  "lines_per_s": round(lines / wall), "peak_rss_mb": round(rss / 1024, 1), "encounters": enc,
-                  "day_estimate_s": round(wall * 24, 1), "day_estimate_rss_mb": round(rss / 1024 * 24, 0)}))
+n, secs, lines, size, wall, rss, enc = (int(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]),
+                                        float(sys.argv[5]), int(sys.argv[6]), int(sys.argv[7]))
+print(json.dumps({"targets": n, "log_s": secs, "log_lines": lines, "log_bytes": size, "ais_reports": n * secs // 10,
+                  "wall_s": wall, "lines_per_s": round(lines / wall), "peak_rss_mb": round(rss / 1024, 1),
+                  "encounters": enc}))
 PY
-  echo "bench-voyage-analyse: $n targets: $lines lines in ${wall} s, peak ${rss_kb} kB, $encounters encounters" >&2
-done
+  echo "bench-voyage-analyse: $n targets, $secs s: $lines lines in ${wall} s, peak ${rss_kb} kB, $encounters encounters" >&2
+  rm -rf "$log" "$tmp/out-$n-$secs"
+}
+for n in 50 200 500; do bench_one "$n" 3600; done
+bench_one 500 86400
 echo "]" >> "$tmp/rows.json"
 python3 - "$tmp/rows.json" "$out" <<'PY'
 import json, platform, sys
 rows = json.load(open(sys.argv[1]))
 doc = {"tool": "scripts/bench-voyage-analyse.sh", "machine": platform.processor() or platform.machine(),
-       "cores_used": 1, "note": "one hour of own ship at 1 Hz; day_estimate_* scale the hour by 24 (linear)", "runs": rows}
+       "cores_used": 1, "note": "own ship at 1 Hz for log_s seconds; targets report every 10 s", "runs": rows}
 json.dump(doc, open(sys.argv[2], "w"), indent=1)
 print(sys.argv[2])
 PY
