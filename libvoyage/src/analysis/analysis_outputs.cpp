@@ -11,6 +11,7 @@
 
 #include "colav/domain.hpp"
 #include "colav/replay_html.hpp"
+#include "voyage/json_lines_writer.hpp"
 
 namespace voyage::analysis {
 namespace {
@@ -155,10 +156,12 @@ std::string tracks_geojson(const Tracks& t) {
         for (std::size_t k = 0; k < s.vertices.size(); ++k) {
           const TrackSample& x = s.vertices[k];
           const LocalFrame::LatLon g = t.frame->to_geodetic(x.north_m, x.east_m);
+          // Seven decimals (1 cm), trailing zeros dropped, NaN as a string: the decoder's JSON
+          // number writer (an integer path; exact fixed-precision to_chars cost ~500 instructions).
           o += k ? ", [" : "[";
-          o += fixed_text(g.lon_deg, 7);
+          voyage::append_json_number(o, g.lon_deg, 7);
           o += ", ";
-          o += fixed_text(g.lat_deg, 7);
+          voyage::append_json_number(o, g.lat_deg, 7);
           o += ']';
         }
         o += "]}, \"properties\": {\"mmsi\": " + std::to_string(tr.mmsi) + ", \"own\": " + (tr.own ? "true" : "false") +

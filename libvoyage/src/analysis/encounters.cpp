@@ -186,7 +186,11 @@ RunScan scan_runs(const TickIndex& own, const TickIndex& target, double length_m
       close();
       continue;
     }
-    if (range_between(*own_state, *target_state) > o.max_range_m) {
+    // Most ticks of most targets are far out: a squared distance clearly beyond the range rejects
+    // them without hypot (a margin of 1e-9 relative keeps the exact test for the edge cases).
+    const double dn = target_state->north_m - own_state->north_m, de = target_state->east_m - own_state->east_m;
+    const bool clearly_out = dn * dn + de * de > o.max_range_m * o.max_range_m * (1.0 + 1e-9);
+    if (clearly_out || range_between(*own_state, *target_state) > o.max_range_m) {
       close();
       continue;
     }
