@@ -12,43 +12,19 @@
 #include "colav/domain.hpp"
 #include "colav/replay_html.hpp"
 #include "voyage/json_lines_writer.hpp"
+#include "output_text.hpp"
 
 namespace voyage::analysis {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-// A CSV number: shortest round-trip form, NaN and infinities spelled out.
-std::string num(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-  // std::to_chars without a precision: the shortest text that reads back as the same double (so
-  // voyage stats, reading encounters.csv back, gets the run's own figures), and no locale or format
-  // parsing (snprintf was a third of a large analysis's time).
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-// printf's %.*f, through std::to_chars (see num).
-std::string fixed_text(double v, int decimals) {
-  char buf[400];  // %f of the largest double has 309 digits before the point
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  return r.ec == std::errc() ? std::string(buf, r.ptr) : std::string("NaN");
-}
-
-// A JSON number, or the string "NaN"/"Infinity" (JSON has no literal for them; never null).
-nlohmann::json jnum(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-  return v;
-}
-
-// Fixed decimals for the report's tables.
-std::string fix(double v, int decimals) {
-  if (std::isnan(v)) return "–";
-  return fixed_text(v, decimals);
-}
+using output_text::fix;
+using output_text::fixed_text;
+using output_text::jnum;
+using output_text::num;
+using output_text::summary_cell;
+using output_text::type_statistics_json;
 
 // The figures of an encounter at its start and end moments (see encounters_csv).
 const EncounterPoint& start_of(const Encounter& e) { return e.avoided && e.start ? *e.start : e.series.front(); }
@@ -68,10 +44,6 @@ nlohmann::json point_json(const EncounterPoint& p) {
           {"ndcpa", jnum(p.ndcpa)},
           {"ntcpa", jnum(p.ntcpa)},
           {"encounter", colav::to_string(p.type)}};
-}
-
-nlohmann::json summary_json(const RobustSummary& s) {
-  return {{"n", s.n}, {"kept", s.kept}, {"mean", jnum(s.mean)}, {"median", jnum(s.median)}, {"std", jnum(s.std)}};
 }
 
 std::string name_of(const Track& t) { return t.statics && !t.statics->name.empty() ? t.statics->name : ""; }
@@ -223,14 +195,7 @@ nlohmann::json statistics_json(const AnalysisRun& run, const Observations& obs, 
   };
   for (const Track& tr : t.targets) targets.push_back(track_json(tr));
   nlohmann::json types = nlohmann::json::array();
-  for (const TypeStatistics& s : statistics_by_type(r))
-    types.push_back({{"encounter", colav::to_string(s.type)},
-                     {"encounters", s.encounters},
-                     {"avoided", s.avoided},
-                     {"start_ndcpa", summary_json(s.start_ndcpa)},
-                     {"start_ntcpa", summary_json(s.start_ntcpa)},
-                     {"end_ndcpa", summary_json(s.end_ndcpa)},
-                     {"end_ntcpa", summary_json(s.end_ntcpa)}});
+  for (const TypeStatistics& s : statistics_by_type(r)) types.push_back(type_statistics_json(s));
   nlohmann::json domain = nlohmann::json::array();
   for (const DomainSector& d : domain_by_sector(r))
     domain.push_back({{"region", "R" + std::to_string(d.region)},
@@ -331,10 +296,7 @@ std::string report_markdown(const AnalysisRun& run, const Observations& obs, con
        "values with |z| >= 2; over the avoided encounters of each type.\n\n";
   o << "| class | encounters | avoided | start NDCPA mean / median / std (kept of n) | start NTCPA | end NDCPA | end NTCPA |\n"
        "|---|---|---|---|---|---|---|\n";
-  auto cell = [](const RobustSummary& s) {
-    return fix(s.mean, 2) + " / " + fix(s.median, 2) + " / " + fix(s.std, 2) + " (" + std::to_string(s.kept) + " of " +
-           std::to_string(s.n) + ")";
-  };
+  const auto cell = summary_cell;
   for (const TypeStatistics& s : statistics_by_type(r))
     o << "| " << colav::to_string(s.type) << " | " << s.encounters << " | " << s.avoided << " | " << cell(s.start_ndcpa) << " | "
       << cell(s.start_ntcpa) << " | " << cell(s.end_ndcpa) << " | " << cell(s.end_ntcpa) << " |\n";

@@ -1,6 +1,8 @@
 // Statistics per ship over several analyses (see fleet_statistics.hpp).
 #include "voyage/analysis/fleet_statistics.hpp"
 
+#include "output_text.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -43,30 +45,10 @@ std::vector<std::string_view> split(std::string_view line) {
   }
 }
 
-std::string num(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-  return std::string(buf, r.ptr);
-}
-
-nlohmann::json jnum(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-  return v;
-}
-
-std::string fix2(double v) {
-  if (std::isnan(v)) return "–";
-  char buf[400];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 2);
-  return std::string(buf, r.ptr);
-}
-
-nlohmann::json summary_json(const RobustSummary& s) {
-  return {{"n", s.n}, {"kept", s.kept}, {"mean", jnum(s.mean)}, {"median", jnum(s.median)}, {"std", jnum(s.std)}};
-}
+using output_text::jnum;
+using output_text::num;
+using output_text::summary_cell;
+using output_text::type_statistics_json;
 
 }  // namespace
 
@@ -183,14 +165,7 @@ nlohmann::json fleet_statistics_json(std::span<const ShipEncounters> ships, cons
     nlohmann::json types = nlohmann::json::array();
     std::size_t avoided = 0;
     for (const EncounterFigures& e : s.encounters) avoided += e.avoided;
-    for (const TypeStatistics& t : statistics_by_type(s.encounters))
-      types.push_back({{"encounter", colav::to_string(t.type)},
-                       {"encounters", t.encounters},
-                       {"avoided", t.avoided},
-                       {"start_ndcpa", summary_json(t.start_ndcpa)},
-                       {"start_ntcpa", summary_json(t.start_ntcpa)},
-                       {"end_ndcpa", summary_json(t.end_ndcpa)},
-                       {"end_ntcpa", summary_json(t.end_ntcpa)}});
+    for (const TypeStatistics& t : statistics_by_type(s.encounters)) types.push_back(type_statistics_json(t));
     list.push_back({{"ship", s.ship},
                     {"mmsi", s.mmsi},
                     {"length_m", jnum(s.length_m)},
@@ -228,10 +203,7 @@ std::string fleet_report_markdown(std::span<const ShipEncounters> ships, const s
     << ", as seed 002's Tables 4.1-4.3 (one table per ship). NDCPA = DCPA / L_own, NTCPA = TCPA / (L_own / U_own), "
        "as each run computed them; mean / median / standard deviation after removing values with |z| >= 2, over "
        "the avoided encounters of each type (kept of n).\n";
-  auto cell = [](const RobustSummary& s) {
-    return fix2(s.mean) + " / " + fix2(s.median) + " / " + fix2(s.std) + " (" + std::to_string(s.kept) + " of " +
-           std::to_string(s.n) + ")";
-  };
+  const auto cell = summary_cell;
   for (const ShipEncounters& s : ships) {
     std::size_t avoided = 0;
     for (const EncounterFigures& e : s.encounters) avoided += e.avoided;
