@@ -78,10 +78,8 @@ EncounterRunResult run_on(const Plant& plant, const guidance::Ship& ship, const 
   init.delta_rad = 0.0;  // Nomoto: runs straight at 0; 3-DOF: rudder_at_trim
   auto s = plant.template initial<double>(init);
   const guidance::CurrentModel current(guidance::Current{0.0, 0.0, guidance::CurrentFrame::earth});
-  // A ship with a steering servo limits the rate itself: the command is only saturated.
-  const guidance::RudderLimits limits = plant.has_servo()
-                                            ? guidance::RudderLimits{ship.rudder_max_rad, 0.0}
-                                            : guidance::RudderLimits{ship.rudder_max_rad, ship.rudder_rate_max_radps};
+  const guidance::RudderLimits limits =
+      guidance::command_limits(plant, guidance::RudderLimits{ship.rudder_max_rad, ship.rudder_rate_max_radps});
   const double ff = guidance::feedforward_rad(o.autopilot, guidance::straight_trim_rudder_rad(plant));
   double delta_prev = plant.initial_rudder(init);
 

@@ -16,6 +16,7 @@
 #include "guidance/nomoto_plant.hpp"
 #include "guidance/route.hpp"
 #include "guidance/ship_plant.hpp"
+#include "option_checks.hpp"
 #include "sim_steps.hpp"
 
 namespace colav::sim {
@@ -57,21 +58,12 @@ std::vector<ImazuCase> make_cases() {
   };
 }
 
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
-void must(bool ok, const std::string& key, const std::string& value, const std::string& allowed) {
-  if (!ok) throw guidance::ConfigError(key, value, allowed);
-}
+using detail::must;
+using detail::num;
 
 void in_range(double v, const std::string& key, double lo, double hi, bool lo_open, const std::string& unit,
               double scale = 1.0) {
-  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-  must(ok, key, num(v * scale),
-       std::string("must be in ") + (lo_open ? "(" : "[") + num(lo * scale) + ", " + num(hi * scale) + "] " + unit);
+  must(detail::within(v, lo, hi, lo_open), key, num(v * scale), "must be in " + detail::range_text(lo, hi, lo_open, unit, scale));
 }
 
 // Closest approach from now on of `target` when the own ship steers `course` at `speed`.
@@ -181,9 +173,8 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
   init.delta_rad = 0.0;
   auto s = plant.template initial<double>(init);
   const guidance::CurrentModel current(guidance::Current{0.0, 0.0, guidance::CurrentFrame::earth});
-  const guidance::RudderLimits limits = plant.has_servo()
-                                            ? guidance::RudderLimits{ship.rudder_max_rad, 0.0}
-                                            : guidance::RudderLimits{ship.rudder_max_rad, ship.rudder_rate_max_radps};
+  const guidance::RudderLimits limits =
+      guidance::command_limits(plant, guidance::RudderLimits{ship.rudder_max_rad, ship.rudder_rate_max_radps});
   const double ff = guidance::feedforward_rad(o.autopilot, guidance::straight_trim_rudder_rad(plant));
   double delta_prev = plant.initial_rudder(init);
 

@@ -11,31 +11,22 @@
 #include "colav/yang_equations.hpp"
 #include "guidance/config.hpp"
 #include "guidance/ship_plant.hpp"
+#include "option_checks.hpp"
 #include "sim_steps.hpp"
 
 namespace colav::sim {
 
 namespace {
 
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
-void must(bool ok, const std::string& key, const std::string& value, const std::string& allowed) {
-  if (!ok) throw guidance::ConfigError(key, value, allowed);
-}
+using detail::must;
+using detail::num;
 
 void list_must(const std::vector<double>& v, const std::string& key, double lo, double hi, bool lo_open,
                const std::string& unit, double scale) {
   must(!v.empty(), key, "[]", "must not be empty");
-  for (double x : v) {
-    const double shown = x * scale;
-    const bool ok = std::isfinite(x) && (lo_open ? x > lo : x >= lo) && x <= hi;
-    must(ok, key, num(shown),
-         std::string("every value must be in ") + (lo_open ? "(" : "[") + num(lo * scale) + ", " + num(hi * scale) + "] " + unit);
-  }
+  for (double x : v)
+    must(detail::within(x, lo, hi, lo_open), key, num(x * scale),
+         "every value must be in " + detail::range_text(lo, hi, lo_open, unit, scale));
 }
 
 double ratio_rd(const YangGrid& g, std::size_t ik) { return g.rd_m[ik]; }

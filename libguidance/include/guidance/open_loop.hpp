@@ -42,8 +42,7 @@ OpenLoopRun run_open_loop(const Plant& plant, const Ship& ship, const OpenLoopOp
   init.r_radps = 0.0;
   auto s = plant.template initial<double>(init);
   const CurrentModel current(o.current);
-  const RudderLimits limits = plant.has_servo() ? RudderLimits{ship.rudder_max_rad, 0.0}
-                                                : RudderLimits{ship.rudder_max_rad, ship.rudder_rate_max_radps};
+  const RudderLimits limits = command_limits(plant, RudderLimits{ship.rudder_max_rad, ship.rudder_rate_max_radps});
   double delta_prev = plant.initial_rudder(init);
   const auto n = static_cast<long long>(std::llround(o.duration_s / o.dt_s));
   run.samples.reserve(static_cast<std::size_t>(n) + 1);

@@ -84,6 +84,14 @@ struct RudderLimits {
   double rate_max_radps; // |delta_k - delta_{k-1}| <= rate_max*dt; 0 = no rate limit
 };
 
+// The limits applied to the command each step for this plant: one with a steering servo limits
+// the rudder's rate itself (its state), so its command is only saturated. One rule for every loop
+// that steers a plant (simulate, the open-loop manoeuvres, colav's encounter runs and Imazu).
+template <class Plant>
+RudderLimits command_limits(const Plant& plant, const RudderLimits& gear) {
+  return plant.has_servo() ? RudderLimits{gear.max_rad, 0.0} : gear;
+}
+
 template <class S>
 S apply_rudder_limits(const RudderLimits& lim, const S& command, const S& previous, double dt) {
   S d = saturate(command, -lim.max_rad, lim.max_rad);

@@ -79,8 +79,7 @@ RunResult<S> simulate(const PreparedScenario& ps, const Plant& plant, const LosG
   const double dt = sc.simulation.dt_s;
   const std::int64_t n = ps.steps;
   using State = typename Plant::template State<S>;
-  // A ship with a steering servo limits the rudder's rate itself: the command is only saturated.
-  const RudderLimits limits = plant.has_servo() ? RudderLimits{ps.rudder.max_rad, 0.0} : ps.rudder;
+  const RudderLimits limits = command_limits(plant, ps.rudder);
 
   // A route that commands a speed per leg drives each leg with the ship at that speed.
   const std::vector<Plant> leg_plants = plants_per_leg<Plant>(sc.ship, sc.route);
