@@ -58,12 +58,12 @@ std::vector<ImazuCase> make_cases() {
   };
 }
 
-using detail::must;
-using detail::num;
+using checks::must;
+using checks::num;
 
 void in_range(double v, const std::string& key, double lo, double hi, bool lo_open, const std::string& unit,
               double scale = 1.0) {
-  must(detail::within(v, lo, hi, lo_open), key, num(v * scale), "must be in " + detail::range_text(lo, hi, lo_open, unit, scale));
+  must(checks::within(v, lo, hi, lo_open), key, num(v * scale), "must be in " + checks::range_text(lo, hi, lo_open, unit, scale));
 }
 
 // Closest approach from now on of `target` when the own ship steers `course` at `speed`.

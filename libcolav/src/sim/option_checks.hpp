@@ -8,7 +8,7 @@
 
 #include "guidance/config.hpp"
 
-namespace colav::sim::detail {
+namespace colav::sim::checks {
 
 // A value in a message: six significant digits, enough to find it again in the config.
 inline std::string num(double v) {
@@ -30,4 +30,4 @@ inline std::string range_text(double lo, double hi, bool lo_open, const std::str
   return std::string(lo_open ? "(" : "[") + num(lo * scale) + ", " + num(hi * scale) + "] " + unit;
 }
 
-}  // namespace colav::sim::detail
+}  // namespace colav::sim::checks

@@ -18,15 +18,15 @@ namespace colav::sim {
 
 namespace {
 
-using detail::must;
-using detail::num;
+using checks::must;
+using checks::num;
 
 void list_must(const std::vector<double>& v, const std::string& key, double lo, double hi, bool lo_open,
                const std::string& unit, double scale) {
   must(!v.empty(), key, "[]", "must not be empty");
   for (double x : v)
-    must(detail::within(x, lo, hi, lo_open), key, num(x * scale),
-         "every value must be in " + detail::range_text(lo, hi, lo_open, unit, scale));
+    must(checks::within(x, lo, hi, lo_open), key, num(x * scale),
+         "every value must be in " + checks::range_text(lo, hi, lo_open, unit, scale));
 }
 
 double ratio_rd(const YangGrid& g, std::size_t ik) { return g.rd_m[ik]; }
