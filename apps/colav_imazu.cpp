@@ -331,18 +331,19 @@ std::string replay_page(const ImazuRunResult& r, const ImazuOptions& o, const Sh
   route.dashed = true;
   rp.shapes.push_back(route);
 
-  // The replay shows one CPA line: the closest target's.
+  // A CPA line per target; the closest target's is the main one (the slider mark and the button).
   std::size_t closest = 0;
   for (std::size_t i = 1; i < r.targets.size(); ++i)
     if (r.targets[i].min_distance_m < r.targets[closest].min_distance_m) closest = i;
-  if (!r.targets.empty()) {
-    const ImazuTargetResult& t = r.targets[closest];
+  for (std::size_t i = 0; i < r.targets.size(); ++i) {
+    const ImazuTargetResult& t = r.targets[i];
     colav::ReplayCpa c;
     c.t_s = t.t_min_s;
     c.own_m = t.own_at_min_m;
     c.target_m = t.target_at_min_m;
-    c.label = "CPA T" + std::to_string(closest + 1) + " " + fix(t.min_distance_m, 0) + " m";
-    rp.cpa = c;
+    c.label = "CPA T" + std::to_string(i + 1) + " " + fix(t.min_distance_m, 0) + " m";
+    if (i == closest) rp.cpa = c;
+    else rp.other_cpas.push_back(c);
   }
   rp.legend.push_back({"case", std::to_string(r.case_number) + (r.passed ? " (pass)" : " (FAIL)")});
   if (!r.failures.empty()) rp.legend.push_back({"why not", r.failures});

@@ -171,8 +171,8 @@ svg{border:1px solid #99a;max-width:100%;height:auto}
 .dashed{stroke-dasharray:6 4}
 .hull{stroke:#000;stroke-width:1px;vector-effect:non-scaling-stroke}
 .off{opacity:.35}
-#cpa{stroke:#000;stroke-width:1.5px;stroke-dasharray:4 3;vector-effect:non-scaling-stroke}
-#cpa.now{stroke:#c00;stroke-width:3px}
+#cpa,.cpa-other{stroke:#000;stroke-width:1.5px;stroke-dasharray:4 3;vector-effect:non-scaling-stroke}
+#cpa.now,.cpa-other.now{stroke:#c00;stroke-width:3px}
 .overlay text{font-size:12px}
 .controls{display:flex;gap:8px;align-items:center;margin-top:6px}
 #slider{flex:1}
@@ -190,6 +190,7 @@ const char* kScript = R"(
   var clock = document.getElementById('clock');
   var play = document.getElementById('play');
   var cpaLine = document.getElementById('cpa');
+  var otherCpas = Array.prototype.slice.call(document.querySelectorAll('line.cpa-other'));
   var timer = null;
   function frameTime(i) { return D.n > 1 ? D.t0 + (D.t1 - D.t0) * i / (D.n - 1) : D.t0; }
   function wrapPi(a) { return a - 2 * Math.PI * Math.floor((a + Math.PI) / (2 * Math.PI)); }
@@ -241,6 +242,7 @@ const char* kScript = R"(
       }
     }
     if (cpaLine && D.cpa !== null) cpaLine.classList.toggle('now', Math.abs(t - D.cpa) <= D.halfStep);
+    otherCpas.forEach(function (l) { l.classList.toggle('now', Math.abs(t - +l.getAttribute('data-t')) <= D.halfStep); });
     clock.textContent = clockText(t);
   }
   function stop() { if (timer !== null) { clearInterval(timer); timer = null; } play.textContent = 'Play'; }
@@ -362,13 +364,15 @@ std::string replay_html(const Replay& replay, const ReplayOptions& o) {
     }
     outlines.push_back(std::move(pts));
   }
-  std::optional<std::pair<Vec2, Vec2>> cpa_view;
-  if (replay.cpa) {
-    const ReplayCpa& c = *replay.cpa;
+  const auto cpa_in_view = [&](const ReplayCpa& c) {
     for (const double v : {c.t_s, c.own_m.north, c.own_m.east, c.target_m.north, c.target_m.east})
       if (!usable(v)) throw std::invalid_argument("replay CPA: time and points must be finite, got " + number(v));
-    cpa_view = std::make_pair(to_view(c.own_m, c.t_s), to_view(c.target_m, c.t_s));
-  }
+    return std::make_pair(to_view(c.own_m, c.t_s), to_view(c.target_m, c.t_s));
+  };
+  std::optional<std::pair<Vec2, Vec2>> cpa_view;
+  if (replay.cpa) cpa_view = cpa_in_view(*replay.cpa);
+  std::vector<std::pair<Vec2, Vec2>> other_views;
+  for (const ReplayCpa& c : replay.other_cpas) other_views.push_back(cpa_in_view(c));
 
   // Extent of everything that can be drawn at any time, in view coordinates.
   Box box;
@@ -395,6 +399,7 @@ std::string replay_html(const Replay& replay, const ReplayOptions& o) {
     }
   }
   if (cpa_view) { box.add(cpa_view->first.north, cpa_view->first.east); box.add(cpa_view->second.north, cpa_view->second.east); }
+  for (const auto& v : other_views) { box.add(v.first.north, v.first.east); box.add(v.second.north, v.second.east); }
   if (centred) {  // symmetric about the own ship, which then sits at the centre
     const double hn = std::max(std::abs(box.n0), std::abs(box.n1)), he = std::max(std::abs(box.e0), std::abs(box.e1));
     box = Box{};
@@ -474,14 +479,18 @@ std::string replay_html(const Replay& replay, const ReplayOptions& o) {
     h += "\"><title>" + escape(sh.label) + "</title></polygon></g>\n";
   }
   h += "</g>\n";
-  if (cpa_view) {
-    const bool at_cpa = std::abs(t0 - replay.cpa->t_s) <= 0.5 * step;
-    h += "<line id=\"cpa\"" + std::string(at_cpa ? " class=\"now\"" : "") + " x1=\"" + fixed(cpa_view->first.east, dec) +
-         "\" y1=\"" + fixed(-cpa_view->first.north, dec) + "\" x2=\"" + fixed(cpa_view->second.east, dec) + "\" y2=\"" +
-         fixed(-cpa_view->second.north, dec) + "\"><title>" + escape(replay.cpa->label) + " " +
-         fixed(norm(cpa_view->second - cpa_view->first), dec) + " m at t = " + fixed(replay.cpa->t_s, dec) +
-         " s</title></line>\n";
-  }
+  // One CPA line: the main one has the id the player and the button use, the others a class and
+  // their time.
+  const auto cpa_line = [&](const ReplayCpa& c, const std::pair<Vec2, Vec2>& v, bool main) {
+    const bool now = std::abs(t0 - c.t_s) <= 0.5 * step;
+    std::string attrs = main ? std::string(" id=\"cpa\"") + (now ? " class=\"now\"" : "")
+                             : std::string(" class=\"cpa-other") + (now ? " now" : "") + "\" data-t=\"" + fixed(c.t_s, dec + 3) + "\"";
+    h += "<line" + attrs + " x1=\"" + fixed(v.first.east, dec) + "\" y1=\"" + fixed(-v.first.north, dec) + "\" x2=\"" +
+         fixed(v.second.east, dec) + "\" y2=\"" + fixed(-v.second.north, dec) + "\"><title>" + escape(c.label) + " " +
+         fixed(norm(v.second - v.first), dec) + " m at t = " + fixed(c.t_s, dec) + " s</title></line>\n";
+  };
+  if (cpa_view) cpa_line(*replay.cpa, *cpa_view, true);
+  for (std::size_t k = 0; k < other_views.size(); ++k) cpa_line(replay.other_cpas[k], other_views[k], false);
   const double label_offset = 8.0 * m_per_px;
   h += "<g id=\"ships\">\n";
   for (std::size_t i = 0; i < view.size(); ++i) {

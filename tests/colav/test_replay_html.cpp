@@ -228,6 +228,23 @@ TEST_CASE("replay page: shapes, CPA line and outline helpers", "[colav][replay]"
   CHECK(page.find("CPA &lt;1&gt; 1414.2 m at t = 100.0 s") != std::string::npos);
   CHECK(page.find("list=\"marks\"") != std::string::npos);
   CHECK(page.find("<option value=\"300\">") != std::string::npos);  // 100 s of 400 s over 1199 steps: 299.75
+  CHECK(page.find("<line class=\"cpa-other") == std::string::npos);  // no other target, no other line
+
+  // Several targets: the other targets' CPA lines are drawn too, each with its time and title, and
+  // the main one keeps the id, the slider mark and the button.
+  r.other_cpas = {ReplayCpa{250.0, {500, 0}, {500, 300}, "CPA T2"}, ReplayCpa{0.0, {-2000, 0}, {-2000, -600}, "CPA T3"}};
+  const std::string multi = replay_html(r);
+  std::size_t lines = 0;
+  for (std::size_t at = multi.find("<line class=\"cpa-other"); at != std::string::npos; at = multi.find("<line class=\"cpa-other", at + 1))
+    ++lines;
+  CHECK(lines == 2);
+  CHECK(multi.find("<line class=\"cpa-other\" data-t=\"250.0000\" x1=\"0.0\" y1=\"-500.0\" x2=\"300.0\" y2=\"-500.0\">") !=
+        std::string::npos);
+  CHECK(multi.find("<line class=\"cpa-other now\" data-t=\"0.0000\"") != std::string::npos);  // at the first frame
+  CHECK(multi.find("CPA T2 300.0 m at t = 250.0 s") != std::string::npos);
+  CHECK(multi.find("<line id=\"cpa\"") != std::string::npos);
+  r.other_cpas.push_back(ReplayCpa{std::numeric_limits<double>::infinity(), {}, {}, "bad"});
+  CHECK_THROWS_AS(replay_html(r), std::invalid_argument);
 }
 
 TEST_CASE("replay page: invalid input is refused, naming the ship and the sample", "[colav][replay]") {

@@ -75,6 +75,9 @@ struct Replay {
   std::vector<ReplayShip> ships;  // at least one
   std::vector<ReplayShape> shapes;
   std::optional<ReplayCpa> cpa;
+  // The closest approaches of the other targets (several-target encounters): drawn like `cpa` and
+  // highlighted at their time, without the slider mark and the button, which stay the main one's.
+  std::vector<ReplayCpa> other_cpas;
 };
 
 enum class ReplayView {
