@@ -262,16 +262,11 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
           turning = true;
         }
       }
-      // Resume: the targets that caused a plan are past their CPA on this course, and the way back
-      // to the route passes everybody at D.
       // Resume: the way back passes everybody at >= D (and, with resume = past_cpa, the targets
       // that caused a plan are past their CPA on the commanded course).
-      const auto clear_on = [&](double course, double horizon_s) {
-        for (std::size_t i = 0; i < nt; ++i)
-          if (conflicts(approach_on(p, course, speed, now[i]), d, horizon_s)) return false;
-        return true;
-      };
-      bool done = t - t_plan >= o.min_hold_s && clear_on(course_los, o.tcpa_trigger_s);
+      bool done = t - t_plan >= o.min_hold_s;
+      for (std::size_t i = 0; done && i < nt; ++i)
+        if (conflicts(approach_on(p, course_los, speed, now[i]), d, o.tcpa_trigger_s)) done = false;
       for (std::size_t i = 0; done && o.resume == ImazuResume::past_cpa && i < nt; ++i)
         if (out.targets[i].caused_avoidance && approach_on(p, course_cmd, speed, now[i]).t_s > 0.0) done = false;
       if (done) {

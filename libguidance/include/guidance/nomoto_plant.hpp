@@ -3,7 +3,10 @@
 // A plant is any type with
 //   static constexpr int kStates;
 //   template <class S> using State = std::array<S, kStates>;
-//   template <class S> State<S> derivative(const State<S>&, const S& delta, const CurrentModel&) const;
+//   static constexpr int kHeadingIndex;  heading_angle(s): the state the heading is, and the angle
+//     (psi, or psi - chi) whose sine and cosine the derivative takes;
+//   template <class S> State<S> derivative(const State<S>&, const Input& in, const CurrentModel&,
+//     const SinCos<S>& heading) const;  with Input = S (delta), or what hold(delta) returns;
 //   template <class S> State<S> initial(const InitialState&) const;
 //   static x(s), y(s), psi(s), r(s) accessors and double speed_mps() const (nominal speed);
 //   guidance_speed(s): the speed the guidance law uses (through the water);
@@ -45,12 +48,8 @@ class NomotoPlant {
   explicit NomotoPlant(const Ship& ship)
       : u_(ship.speed_mps), K_(ship.nomoto_K_per_s), inv_T_(1.0 / ship.nomoto_T_s) {}
 
-  // psi' = r, r' = (K*delta - r)/T, x' = u*cos(psi) + Vc_n, y' = u*sin(psi) + Vc_e.
-  template <class S>
-  State<S> derivative(const State<S>& s, const S& delta, const CurrentModel& current) const {
-    return derivative(s, delta, current, lane_sincos(heading_angle(s)));
-  }
-  // The same with sin and cos of heading_angle(s) given (rk4_step carries them across its stages).
+  // psi' = r, r' = (K*delta - r)/T, x' = u*cos(psi) + Vc_n, y' = u*sin(psi) + Vc_e, with sin and
+  // cos of heading_angle(s) given (rk4_step carries them across its stages).
   template <class S>
   State<S> derivative(const State<S>& s, const S& delta, const CurrentModel& current, const SinCos<S>& heading) const {
     const CurrentVelocity<S> c = current.evaluate(s[2]);
@@ -105,11 +104,7 @@ class NomotoCrossTrackPlant {
         course_(leg.course),
         v_perp_(-current.north_mps() * leg.sin_c + current.east_mps() * leg.cos_c) {}
 
-  template <class S>
-  State<S> derivative(const State<S>& s, const S& delta, const CurrentModel& current) const {
-    return derivative(s, delta, current, SinCos<S>{lane_sin(heading_angle(s)), S(0.0)});
-  }
-  // The same with the sine of psi - chi given (only .sin is read).
+  // The sine of psi - chi given (only .sin is read).
   template <class S>
   State<S> derivative(const State<S>& s, const S& delta, const CurrentModel&, const SinCos<S>& heading) const {
     return {u_ * heading.sin + v_perp_, s[2], (K_ * delta - s[2]) * inv_T_};
@@ -158,28 +153,16 @@ typename Plant::template State<S> rk4_step(const Plant& plant, const typename Pl
       return delta;
     }
   }();
-  constexpr bool kCarriesHeading = requires { Plant::kHeadingIndex; plant.heading_angle(s); };
-  State k1, k2, k3, k4;
+  constexpr int hi = Plant::kHeadingIndex;
+  const SinCos<S> trig0 = lane_sincos(S(plant.heading_angle(s)));
+  const State k1 = plant.derivative(s, in, current, trig0);
   State t;
-  if constexpr (kCarriesHeading) {
-    constexpr int hi = Plant::kHeadingIndex;
-    const SinCos<S> trig0 = lane_sincos(S(plant.heading_angle(s)));
-    k1 = plant.derivative(s, in, current, trig0);
-    for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k1[i];
-    k2 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(h2 * k1[hi]), S(plant.heading_angle(t))));
-    for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k2[i];
-    k3 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(h2 * k2[hi]), S(plant.heading_angle(t))));
-    for (int i = 0; i < n; ++i) t[i] = s[i] + dt * k3[i];
-    k4 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(dt * k3[hi]), S(plant.heading_angle(t))));
-  } else {
-    k1 = plant.derivative(s, in, current);
-    for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k1[i];
-    k2 = plant.derivative(t, in, current);
-    for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k2[i];
-    k3 = plant.derivative(t, in, current);
-    for (int i = 0; i < n; ++i) t[i] = s[i] + dt * k3[i];
-    k4 = plant.derivative(t, in, current);
-  }
+  for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k1[i];
+  const State k2 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(h2 * k1[hi]), S(plant.heading_angle(t))));
+  for (int i = 0; i < n; ++i) t[i] = s[i] + h2 * k2[i];
+  const State k3 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(h2 * k2[hi]), S(plant.heading_angle(t))));
+  for (int i = 0; i < n; ++i) t[i] = s[i] + dt * k3[i];
+  const State k4 = plant.derivative(t, in, current, lane_sincos_step(trig0, S(dt * k3[hi]), S(plant.heading_angle(t))));
   State out;
   for (int i = 0; i < n; ++i) out[i] = s[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   return out;

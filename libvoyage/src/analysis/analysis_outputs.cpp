@@ -111,17 +111,8 @@ std::string tracks_geojson(const Tracks& t) {
       // The own track at every tick; a target's at most one vertex per 10 s (and its last): a
       // chart needs no more, and the file stays in proportion to the voyage, not to the clock.
       // A thinned target (thin_track) already holds these vertices as its outline.
-      std::vector<TrackOutline> thinned;
-      const std::vector<TrackOutline>* lines = &tr.outline;
-      if (tr.outline.empty()) {
-        Track copy;
-        copy.segments = tr.segments;
-        thin_track(copy, tr.own ? 1 : 10);
-        thinned = std::move(copy.outline);
-        lines = &thinned;
-      }
-      for (const TrackOutline& s : *lines) {
-        if (s.samples < 2) continue;  // a LineString needs two positions
+      auto line = [&](const TrackOutline& s) {
+        if (s.samples < 2) return;  // a LineString needs two positions
         o += first_feature ? "\n" : ",\n";
         first_feature = false;
         o += "{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": [";
@@ -140,6 +131,11 @@ std::string tracks_geojson(const Tracks& t) {
              ", \"name\": " + json_string(name_of(tr)) + ", \"source\": " + json_string(tr.source) + ", \"start_utc\": \"" +
              iso_utc(s.vertices.front().t) + "\", \"end_utc\": \"" + iso_utc(s.vertices.back().t) +
              "\", \"samples\": " + std::to_string(s.samples) + "}}";
+      };
+      if (!tr.outline.empty()) {
+        for (const TrackOutline& s : tr.outline) line(s);
+      } else {
+        for (const TrackSegment& seg : tr.segments) line(outline_of(seg, tr.own ? 1 : 10));
       }
     };
     add(t.own);

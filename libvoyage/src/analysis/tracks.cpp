@@ -529,18 +529,20 @@ Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mm
   return out;
 }
 
-void thin_track(Track& track, std::size_t every) {
+TrackOutline outline_of(const TrackSegment& seg, std::size_t every) {
   if (every == 0) every = 1;
-  for (TrackSegment& seg : track.segments) {
-    TrackOutline o;
-    o.samples = seg.samples.size();
-    for (std::size_t k = 0; k < seg.samples.size(); k += every) {
-      const std::size_t idx = k + every >= seg.samples.size() ? seg.samples.size() - 1 : k;
-      o.vertices.push_back(seg.samples[idx]);
-      if (idx == seg.samples.size() - 1) break;
-    }
-    track.outline.push_back(std::move(o));
+  TrackOutline o;
+  o.samples = seg.samples.size();
+  for (std::size_t k = 0; k < seg.samples.size(); k += every) {
+    const std::size_t idx = k + every >= seg.samples.size() ? seg.samples.size() - 1 : k;
+    o.vertices.push_back(seg.samples[idx]);
+    if (idx == seg.samples.size() - 1) break;
   }
+  return o;
+}
+
+void thin_track(Track& track, std::size_t every) {
+  for (const TrackSegment& seg : track.segments) track.outline.push_back(outline_of(seg, every));
   track.segments.clear();
   track.segments.shrink_to_fit();
 }

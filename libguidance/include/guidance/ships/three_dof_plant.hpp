@@ -57,15 +57,8 @@ class ThreeDofPlant {
     return {delta_in, SinCos<S>{S(0.0), S(1.0)}};  // unused
   }
 
-  template <class S>
-  GUIDANCE_ALWAYS_INLINE State<S> derivative(const State<S>& s, const S& delta_in, const CurrentModel& current) const {
-    return derivative(s, hold(delta_in), current);
-  }
-  template <class S>
-  GUIDANCE_ALWAYS_INLINE State<S> derivative(const State<S>& s, const HeldRudder<S>& in, const CurrentModel& current) const {
-    return derivative(s, in, current, lane_sincos(s[2]));
-  }
-  // The same with sin and cos of the heading given (rk4_step carries them across its stages).
+  // The derivative takes the held rudder and sin and cos of the heading (rk4_step carries them
+  // across its stages).
   static constexpr int kHeadingIndex = 2;
   template <class S>
   static const S& heading_angle(const State<S>& s) { return s[2]; }

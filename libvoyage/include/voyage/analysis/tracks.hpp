@@ -99,6 +99,9 @@ struct Track {
 // last (what tracks.geojson draws of a target). voyage analyse thins every target that has no
 // encounter as soon as it is built, so that a day of 500 targets does not hold 43 million samples.
 void thin_track(Track& track, std::size_t every = 10);
+// One segment's outline: its samples at ticks 0, every, 2 every, ... with the last in place of the
+// final one short of it.
+TrackOutline outline_of(const TrackSegment& segment, std::size_t every);
 
 struct TrackOptions {
   double step_s = 1.0;            // the common clock's step [s]
