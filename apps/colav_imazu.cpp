@@ -68,7 +68,8 @@ std::string classes(const ImazuRunResult& r) {
 std::string cases_csv(const ImazuBatchResult& b) {
   std::ostringstream o;
   o << "case,targets,encounters,passed,failures,min_distance_m,domain_violations,turn_side,colreg_side_ok,"
-       "t_first_action_s,first_target,first_alpha_deg,max_course_change_deg,plans,infeasible_plans,t_resumed_s,"
+       "t_first_action_s,first_target,first_alpha_deg,max_course_change_deg,plans,infeasible_plans,return_steps,"
+       "resumes,t_resumed_s,"
        "max_starboard_deviation_m,max_port_deviation_m,final_cross_track_m,goal_reached,returned_to_route,"
        "distance_sailed_m,extra_distance_m,duration_s\n";
   for (const ImazuRunResult& r : b.runs) {
@@ -77,7 +78,7 @@ std::string cases_csv(const ImazuBatchResult& b) {
       << to_string(r.turn_side) << ',' << (r.colreg_side_ok ? 1 : 0) << ',' << opt(r.t_first_action_s, 1.0, 1) << ','
       << (r.first_target ? std::to_string(*r.first_target + 1) : std::string()) << ','
       << fix(rad_to_deg(r.first_alpha_rad), 2) << ',' << fix(rad_to_deg(r.max_course_change_rad), 2) << ',' << r.plans
-      << ',' << r.infeasible_plans << ',' << opt(r.t_resumed_s, 1.0, 1) << ',' << fix(r.max_starboard_deviation_m, 1)
+      << ',' << r.infeasible_plans << ',' << r.return_steps << ',' << r.resumes << ',' << opt(r.t_resumed_s, 1.0, 1) << ',' << fix(r.max_starboard_deviation_m, 1)
       << ',' << fix(r.max_port_deviation_m, 1) << ',' << fix(r.final_cross_track_m, 1) << ',' << (r.goal_reached ? 1 : 0)
       << ',' << (r.returned_to_route ? 1 : 0) << ',' << fix(r.distance_sailed_m, 1) << ','
       << (r.goal_reached ? fix(r.extra_distance_m, 1) : std::string()) << ',' << fix(r.duration_s, 1) << '\n';
@@ -115,6 +116,8 @@ json options_json(const ImazuOptions& o) {
           {"replan_interval_s", o.replan_interval_s},
           {"min_hold_s", o.min_hold_s},
           {"resume", colav::sim::to_string(o.resume)},
+          {"way_back", colav::sim::to_string(o.way_back)},
+          {"return_step_deg", rad_to_deg(o.return_step_rad)},
           {"lookahead_lengths", o.lookahead_lengths},
           {"side_threshold_m", o.side_threshold_m},
           {"return_tolerance_m", o.return_tolerance_m},
@@ -153,6 +156,8 @@ json run_json(const ImazuRunResult& r) {
           {"max_course_change_deg", rad_to_deg(r.max_course_change_rad)},
           {"plans", r.plans},
           {"infeasible_plans", r.infeasible_plans},
+          {"return_steps", r.return_steps},
+          {"resumes", r.resumes},
           {"t_resumed_s", opt_json(r.t_resumed_s)},
           {"max_starboard_deviation_m", r.max_starboard_deviation_m},
           {"max_port_deviation_m", r.max_port_deviation_m},
@@ -179,7 +184,9 @@ const char* kChoices =
     "- Route and guidance: straight north from the start to 6 NM beyond the origin (the goal); proportional LOS with\n"
     "  look-ahead imazu.lookahead_lengths x L and the toolkit's PD autopilot (libguidance), called step by step, not\n"
     "  through simulate(), which cannot switch to an avoidance course.\n"
-    "- Several targets: all constraints at once. A target triggers when, on the course LOS steers, DCPA < D with\n"
+    "- Several targets: all constraints at once. A target triggers when, on the way LOS steers (imazu.way_back:\n"
+    "  los-path, the path LOS guidance takes back to the route, predicted kinematically once a second; on the route,\n"
+    "  its straight line), DCPA < D with\n"
     "  0 < TCPA < imazu.tcpa_trigger_s (a stand-on target only below imazu.stand_on_trigger_s, Rule 17(a)(ii)). The\n"
     "  plan is the smallest starboard course change that passes EVERY target within the horizon at >= D: the largest\n"
     "  of the conflicting targets' exact Yang alphas (libcolav course_change), checked against all, raised in\n"
@@ -188,10 +195,16 @@ const char* kChoices =
     "  sized for one target can steer into another.\n"
     "- Manoeuvre (Yang): the fixed starboard rudder imazu.rudder_deg until the heading reaches the course, then the PD\n"
     "  holds it; a predicted pass below imazu.replan_fraction x D re-plans further to starboard (the turn is not\n"
-    "  instant). Resume (imazu.resume: clear-return): the LOS course back to the route passes everybody at >= D and\n"
-    "  the course was held imazu.min_hold_s (past-cpa: also every target that caused a plan is past its CPA on the\n"
-    "  commanded course; the first version's rule, which held the avoidance course through a whole slow overtaking:\n"
-    "  13 of 22 pass with it, 16 without).\n"
+    "  instant). Resume (imazu.resume: clear-return): the way back passes everybody at >= D and the course was held\n"
+    "  imazu.min_hold_s (past-cpa: also every target that caused a plan is past its CPA on the commanded course).\n"
+    "  While the way back still conflicts, the ship steps back towards the route every imazu.min_hold_s: to the\n"
+    "  course of the grid route course + k x imazu.return_step_deg nearest the LOS course on which everybody passes\n"
+    "  at >= D (0 = hold the avoidance course). The first version tested the LOS course of the moment as a straight\n"
+    "  line (imazu.way_back: los-course): off the route that line crosses ahead of a target the curved way back does\n"
+    "  not, so the ship resumed, met the target again and re-planned: up to 4 resumes in a passing case, 11 in a slow\n"
+    "  overtaking (COLREG Rule 8(b): avoid a succession of small alterations). Step courses stop at the route course:\n"
+    "  a held course converging on the route would carry the ship across it, ahead of the traffic it avoids.\n"
+    "  Variants compared in results/colav-imazu (scripts/imazu-variants.sh).\n"
     "- Pass: no target inside the own ship's Fujii-Tanaka domain (ellipse 4 L x 1.6 L semi-axes about the own ship),\n"
     "  COLREG-consistent side (the first cross-track excursion beyond imazu.side_threshold_m is to starboard when any\n"
     "  target is HO or GW at t = 0, Tam & Bucknall classes; never to port otherwise), goal reached, and back on the\n"
@@ -378,7 +391,8 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
       "cases",          "start_range_m",      "route_beyond_m",  "passing_distance_m", "tcpa_trigger_s",
       "stand_on_trigger_s", "rudder_deg",     "max_course_change_deg", "course_step_deg", "replan_fraction",
       "replan_interval_s", "min_hold_s",      "lookahead_lengths", "side_threshold_m", "return_tolerance_m",
-      "rd_m",           "dt_s",               "max_duration_s",  "sample_interval_s", "resume"};
+      "rd_m",           "dt_s",               "max_duration_s",  "sample_interval_s", "resume",
+      "way_back",       "return_step_deg"};
   for (const auto& kv : block) {
     const std::string k = kv.first.as<std::string>();
     const std::string key = "imazu." + k;
@@ -401,6 +415,13 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
       else throw ConfigError(key, yaml_shown(v), "must be clear-return or past-cpa", src);
       continue;
     }
+    if (k == "way_back") {
+      const std::string w = v.IsScalar() ? v.as<std::string>() : std::string();
+      if (w == "los-path") o.way_back = colav::sim::ImazuWayBack::los_path;
+      else if (w == "los-course") o.way_back = colav::sim::ImazuWayBack::los_course;
+      else throw ConfigError(key, yaml_shown(v), "must be los-path or los-course", src);
+      continue;
+    }
 
     const double x = yaml_number(v, key, src);
     if (k == "start_range_m") o.start_range_m = x;
@@ -411,6 +432,7 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
     else if (k == "rudder_deg") o.rudder_rad = x * d2r;
     else if (k == "max_course_change_deg") o.max_course_change_rad = x * d2r;
     else if (k == "course_step_deg") o.course_step_rad = x * d2r;
+    else if (k == "return_step_deg") o.return_step_rad = x * d2r;
     else if (k == "replan_fraction") o.replan_fraction = x;
     else if (k == "replan_interval_s") o.replan_interval_s = x;
     else if (k == "min_hold_s") o.min_hold_s = x;
@@ -456,7 +478,8 @@ CLI::App* add_imazu_command(CLI::App& app, ImazuFlags& f) {
   g->footer("Config (--config FILE, YAML): an `imazu:` block with any of cases (a list or a range {from, to, step}),\n"
             "start_range_m, route_beyond_m, passing_distance_m, tcpa_trigger_s, stand_on_trigger_s, rudder_deg,\n"
             "max_course_change_deg, course_step_deg, replan_fraction, replan_interval_s, min_hold_s, lookahead_lengths,\n"
-            "side_threshold_m, return_tolerance_m, rd_m, dt_s, max_duration_s, sample_interval_s, resume (clear-return |\n"
+            "side_threshold_m, return_tolerance_m, rd_m, dt_s, max_duration_s, sample_interval_s, return_step_deg, way_back\n"
+            "(los-path | los-course), resume (clear-return |\n"
             "past-cpa). Examples:\n"
             "  colav imazu --out imazu-out\n"
             "  colav imazu --case 13 --no-plots --out case13\n");

@@ -55,6 +55,10 @@ check "every case with an HO or GW target turned to starboard" csvc all/cases.cs
   "all(r['turn_side'] == 'starboard' and r['colreg_side_ok'] == '1' for r in rows if {'HO', 'GW'} & set(r['encounters'].split()))"
 check "no case turned to port first" csvc all/cases.csv "all(r['turn_side'] != 'port' for r in rows)"
 check "failures are named: a failed case says why" csvc all/cases.csv "all(r['failures'] for r in rows if r['passed'] == '0')"
+check "no passing case weaves: one manoeuvre, at most one resume" csvc all/cases.csv \
+  "all(int(r['resumes']) <= 1 for r in rows if r['passed'] == '1')"
+check "no passing case comes within 0.4 NM of a target" csvc all/cases.csv \
+  "all(float(r['min_distance_m']) > 0.4 * 1852 for r in rows if r['passed'] == '1')"
 
 # PNGs where gnuplot exists.
 if command -v gnuplot >/dev/null 2>&1; then
@@ -89,22 +93,31 @@ run 0 imazu --config two.yaml --no-plots --no-replay --out two
 check "config cases 3..4 run" csvc two/cases.csv "[r['case'] for r in rows] == ['3', '4']"
 check "summary names the config" pyc two/summary.json "d['config'] == 'two.yaml'"
 
-# The resume rule: case 4 (a slow overtaking) gets back on the route by the goal when the way back
-# only has to pass everybody at D (the default), not when it also waits for the target to be past
-# its CPA on the avoidance course (the first version's rule, kept as imazu.resume: past-cpa).
+# The way back: case 4 (an overtaking) is one manoeuvre with the default (the path LOS guidance
+# takes back, tested stretch by stretch); testing the LOS course of the moment as a straight line
+# (the first version, imazu.way_back: los-course without return steps) resumes too early, meets
+# the target again and weaves.
 run 0 imazu --case 4 --no-plots --no-replay --out resume-default
-check "case 4 passes with resume clear-return" csvc resume-default/cases.csv "rows[0]['passed'] == '1'"
-check "summary names the resume rule" pyc resume-default/summary.json "d['imazu']['resume'] == 'clear-return'"
+check "case 4 passes with the defaults" csvc resume-default/cases.csv "rows[0]['passed'] == '1'"
+check "case 4 resumes once with the defaults" csvc resume-default/cases.csv "rows[0]['resumes'] == '1'"
+check "summary names the resume rule and the way back" pyc resume-default/summary.json \
+  "d['imazu']['resume'] == 'clear-return' and d['imazu']['way_back'] == 'los-path' and abs(d['imazu']['return_step_deg'] - 30) < 1e-9"
+printf 'imazu:\n  way_back: los-course\n  return_step_deg: 0\n' > first.yaml
+run 0 imazu --case 4 --config first.yaml --no-plots --no-replay --out resume-first
+check "case 4 with the straight-line way back resumes more than once" csvc resume-first/cases.csv \
+  "int(rows[0]['resumes']) > 1 and rows[0]['return_steps'] == '0'"
 printf 'imazu:\n  resume: past-cpa\n' > pastcpa.yaml
 run 0 imazu --case 4 --config pastcpa.yaml --no-plots --no-replay --out resume-past
-check "case 4 with past-cpa is still off the route at the goal" csvc resume-past/cases.csv \
-  "rows[0]['passed'] == '0' and 'not back on the route' in rows[0]['failures']"
 check "past-cpa resumes later, or never" python3 - <<'PY'
 import csv
 a = list(csv.DictReader(open("resume-default/cases.csv")))[0]["t_resumed_s"]
 b = list(csv.DictReader(open("resume-past/cases.csv")))[0]["t_resumed_s"]
 assert a and (not b or float(b) > float(a)), (a, b)
 PY
+printf 'imazu:\n  way_back: straight\n' > badway.yaml
+check_bad_config "bad way back" imazu.way_back bad7 imazu --config badway.yaml --no-plots
+printf 'imazu:\n  return_step_deg: 120\n' > badstep.yaml
+check_bad_config "return step out of range" imazu.return_step_deg bad8 imazu --config badstep.yaml --no-plots
 printf 'imazu:\n  resume: later\n' > badresume.yaml
 check_bad_config "bad resume rule" imazu.resume bad6 imazu --config badresume.yaml --no-plots
 

@@ -77,6 +77,66 @@ bool conflicts(const ApproachAhead& a, double limit_m, double horizon_s) {
   return a.t_s > 0.0 && a.t_s <= horizon_s && a.distance_m < limit_m;
 }
 
+// The way LOS guidance (the look-ahead law, which run_on uses) takes from `p` (imazu.hpp, way_back
+// = los-path): the ship on the LOS course at once and at constant speed, integrated with
+// kWayBackStep_s steps up to `horizon_s`; path[k] is the position at k * kWayBackStep_s. Kinematic on purpose (no turn lag): it is the path the
+// guidance law asks for, as a straight line is the course it asks for.
+constexpr double kWayBackStep_s = 10.0;
+constexpr double kWayBackCheck_s = 1.0;  // how often the way back is predicted and tested
+constexpr double kOnRoute_m = 10.0;
+constexpr double kMinReturnChange_rad = 3.14159265358979323846 / 180.0;  // a step back changes course by 1 deg or more       // closer to the route than this, the way back is the LOS course
+
+void predict_way_back(std::vector<Vec2>& path, Vec2 p, const guidance::Leg& leg, double lookahead_m, double speed,
+                      double drift, double horizon_s) {
+  // In the leg's frame (along, cross-track e): the look-ahead law steers the course
+  // chi_p + drift - atan(e/Delta) (los_guidance.hpp), so the course relative to the leg has
+  // cos = (Delta cos(drift) + e sin(drift))/h, sin = (Delta sin(drift) - e cos(drift))/h,
+  // h = hypot(Delta, e): no trigonometric call per step.
+  const auto n = static_cast<std::size_t>(std::ceil(horizon_s / kWayBackStep_s - 1e-9));
+  const double cd = std::cos(drift), sd = std::sin(drift);
+  const double dl = lookahead_m;
+  const auto rate = [&](double e, double& da, double& de) {
+    const double inv_h = speed / std::sqrt(dl * dl + e * e);
+    da = (dl * cd + e * sd) * inv_h;
+    de = (dl * sd - e * cd) * inv_h;
+  };
+  const guidance::PathErrors<double> e0 = guidance::path_errors(leg, p.north, p.east);
+  double a = e0.along, e = e0.cross_track;
+  path.resize(n + 1);
+  path[0] = p;
+  const double h = kWayBackStep_s;
+  for (std::size_t k = 0; k < n; ++k) {
+    double da, de;  // midpoint rule: the course at the half step (the path bends towards the route)
+    rate(e, da, de);
+    rate(e + 0.5 * h * de, da, de);
+    a += h * da;
+    e += h * de;
+    path[k + 1] = {leg.x0 + a * leg.cos_c - e * leg.sin_c, leg.y0 + a * leg.sin_c + e * leg.cos_c};
+  }
+}
+
+// conflicts() along a predicted path: some stretch of it closes on `target` (its closest point lies
+// after the stretch's start) to below `limit_m`, within `horizon_s`; the time of that closest point.
+// Exact for the piecewise-straight relative motion between the samples.
+std::optional<double> conflicts_on_path(const std::vector<Vec2>& path, const ShipState& target, double limit_m,
+                                        double horizon_s) {
+  const Vec2 q = position(target);
+  const Vec2 w = velocity(target);
+  Vec2 d0 = q - path[0];
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const double t0 = static_cast<double>(k) * kWayBackStep_s;
+    if (t0 >= horizon_s) break;
+    const Vec2 d1 = q + (t0 + kWayBackStep_s) * w - path[k + 1];
+    const Vec2 dd = d1 - d0;
+    const double dd2 = squared_norm(dd);
+    const double f = dd2 > 0.0 ? std::clamp(-dot(d0, dd) / dd2, 0.0, 1.0) : 0.0;
+    const double t = t0 + f * kWayBackStep_s;
+    if (f > 0.0 && t <= horizon_s && norm(d0 + f * dd) < limit_m) return t;
+    d0 = d1;
+  }
+  return std::nullopt;
+}
+
 struct Plan {
   double alpha_rad = 0.0;  // course change from the reference course, starboard, >= 0
   bool feasible = true;    // every target within the horizon passes at >= D
@@ -192,6 +252,7 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
   bool avoiding = false, turning = false, first_step = true;
   double course_cmd = 0.0;    // the avoidance course over ground
   double t_plan = -1e300;     // last plan
+  double t_return = -1e300;   // last step back towards the route
   double psi_e_prev = 0.0;
   std::size_t leg = 0;
   Vec2 p_prev{init.x_m, init.y_m};
@@ -199,6 +260,16 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
   std::vector<ShipState> now(nt);
   std::vector<Vec2> pos(nt);
   bool side_named = false;
+  std::vector<Vec2> way;  // the predicted way back (way_back = los-path)
+  // Within kOnRoute_m of the route the LOS course's straight line stands for the path (it strays
+  // from it by at most horizon x speed x kOnRoute_m / Delta, 130 m with the defaults, against a D
+  // of 1852 m), which is also exactly the first version's test.
+  // The path is predicted once per kWayBackCheck_s (a decision a second, as a radar plot updates)
+  // off the route: per step it would cost 8 times the whole simulation.
+  const long long check_every = std::max(1LL, static_cast<long long>(std::llround(kWayBackCheck_s / dt)));
+  const auto use_path = [&o](const guidance::PathErrors<double>& e) {
+    return o.way_back == ImazuWayBack::los_path && std::abs(e.cross_track) > kOnRoute_m;
+  };
 
   for (long long k = 0;; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -228,12 +299,20 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
       // Trigger on the course LOS steers (on the route: the route course), role-gated.
       std::optional<std::size_t> first;
       double first_tcpa = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < nt; ++i) {
+      const bool on_path = use_path(pe);
+      const bool decide = !on_path || k % check_every == 0;
+      if (on_path && decide) predict_way_back(way, p, L, lp.lookahead_m, speed, drift, o.tcpa_trigger_s);
+      for (std::size_t i = 0; decide && i < nt; ++i) {
         const double horizon = out.targets[i].role == OwnRole::stand_on ? o.stand_on_trigger_s : o.tcpa_trigger_s;
-        const ApproachAhead a = approach_on(p, course_los, speed, now[i]);
-        if (conflicts(a, d, horizon) && a.t_s < first_tcpa) {
+        std::optional<double> tc;
+        if (on_path) {
+          tc = conflicts_on_path(way, now[i], d, horizon);
+        } else if (const ApproachAhead a = approach_on(p, course_los, speed, now[i]); conflicts(a, d, horizon)) {
+          tc = a.t_s;
+        }
+        if (tc && *tc < first_tcpa) {
           first = i;
-          first_tcpa = a.t_s;
+          first_tcpa = *tc;
         }
       }
       // A plan that found no turn (too late, say) is retried only every replan_interval_s.
@@ -265,14 +344,48 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
       // Resume: the way back passes everybody at >= D (and, with resume = past_cpa, the targets
       // that caused a plan are past their CPA on the commanded course).
       bool done = t - t_plan >= o.min_hold_s;
+      const bool on_path = done && use_path(pe);
+      const bool tested = done && (!on_path || k % check_every == 0);
+      done = tested;
+      if (on_path) predict_way_back(way, p, L, lp.lookahead_m, speed, drift, o.tcpa_trigger_s);
       for (std::size_t i = 0; done && i < nt; ++i)
-        if (conflicts(approach_on(p, course_los, speed, now[i]), d, o.tcpa_trigger_s)) done = false;
+        if (on_path ? conflicts_on_path(way, now[i], d, o.tcpa_trigger_s).has_value()
+                    : conflicts(approach_on(p, course_los, speed, now[i]), d, o.tcpa_trigger_s))
+          done = false;
       for (std::size_t i = 0; done && o.resume == ImazuResume::past_cpa && i < nt; ++i)
         if (out.targets[i].caused_avoidance && approach_on(p, course_cmd, speed, now[i]).t_s > 0.0) done = false;
+      if (tested && !done && o.return_step_rad > 0.0 && t - t_return >= o.min_hold_s) {
+        // Step back towards the route: the course of the grid route course + k return_step_rad
+        // nearest the LOS course (between it and the held course, a whole step or more from the
+        // latter: a step back is a change of course, not a trim) on which everybody passes at
+        // >= D. A held course is a straight line, so this test is exact.
+        const double from = guidance::ssa(course_cmd - L.course);
+        // Never past the route course: a held course converging on the route would carry the
+        // ship across it, ahead of the traffic it avoids; the LOS way back does the converging.
+        const double los_rel = guidance::ssa(course_los - L.course);
+        const double to = los_rel * pe.cross_track < 0.0 ? 0.0 : los_rel;
+        const double step = o.return_step_rad;
+        const double dir = to < from ? 1.0 : -1.0;  // from the LOS end towards the held course
+        const double k_first = dir > 0.0 ? std::ceil(to / step - 1e-9) : std::floor(to / step + 1e-9);
+        for (double k = k_first; dir * (from - k * step) >= step - 1e-9; k += dir) {
+          const double c = L.course + k * step;
+          bool clear = true;
+          for (std::size_t i = 0; clear && i < nt; ++i)
+            clear = !conflicts(approach_on(p, c, speed, now[i]), d, o.tcpa_trigger_s);
+          if (clear) {
+            course_cmd = c;
+            turning = false;  // the autopilot turns back (to port) and holds it
+            t_return = t;
+            ++out.return_steps;
+            break;
+          }
+        }
+      }
       if (done) {
         avoiding = false;
         turning = false;
         out.t_resumed_s = t;
+        ++out.resumes;
         psi_e_prev = guidance::autopilot_heading_error(psi_los, psi);  // no derivative kick at the switch
       }
     }
@@ -410,6 +523,8 @@ const ImazuCase& imazu_case(int number) {
 
 const char* to_string(ImazuResume r) { return r == ImazuResume::past_cpa ? "past-cpa" : "clear-return"; }
 
+const char* to_string(ImazuWayBack w) { return w == ImazuWayBack::los_course ? "los-course" : "los-path"; }
+
 const char* to_string(ImazuSide side) {
   switch (side) {
     case ImazuSide::none: return "none";
@@ -433,6 +548,7 @@ void validate(const ImazuOptions& o, const guidance::Ship& ship) {
   in_range(o.stand_on_trigger_s, "imazu.stand_on_trigger_s", 0.0, o.tcpa_trigger_s, false, "s (at most imazu.tcpa_trigger_s)");
   in_range(o.max_course_change_rad, "imazu.max_course_change_deg", 0.0, kPi * 170.0 / 180.0, true, "deg", r2d);
   in_range(o.course_step_rad, "imazu.course_step_deg", deg_to_rad(0.01), deg_to_rad(10.0), false, "deg", r2d);
+  in_range(o.return_step_rad, "imazu.return_step_deg", 0.0, deg_to_rad(90.0), false, "deg", r2d);
   in_range(o.replan_fraction, "imazu.replan_fraction", 0.0, 1.0, true, "");
   in_range(o.replan_interval_s, "imazu.replan_interval_s", 0.0, 3600.0, false, "s");
   in_range(o.min_hold_s, "imazu.min_hold_s", 0.0, 3600.0, false, "s");

@@ -27,7 +27,7 @@
 // 12 NM head-on), the slow one 0.7 x 6 = 4.2 NM.
 //
 // Extension of Yang's model to several targets: ALL CONSTRAINTS AT ONCE, not most dangerous
-// first. A target triggers avoidance when, on the course the own ship would steer (the LOS course
+// first. A target triggers avoidance when, on the way the own ship would go (the LOS way back
 // when following the route, the commanded course when avoiding), its DCPA < D with 0 < TCPA <
 // tcpa_trigger_s (stand-on targets only from stand_on_trigger_s: Rule 17(a)(ii), act when the
 // give-way vessel does not). The plan then takes the smallest starboard course change that keeps
@@ -38,17 +38,34 @@
 // plan is counted as infeasible. Why not most-dangerous-first: a turn sized for one target alone
 // can steer straight into another (Imazu 12-22 are built for that).
 //
+// The way back (way_back = los_path, the default): the path LOS guidance takes to the route,
+// predicted kinematically (the ship on the LOS course at once, constant speed, 10 s midpoint
+// steps over the horizon, tested once a second) and tested stretch by stretch for a closing pass
+// below D; within 10 m of the route, the LOS course's straight line. way_back = los_course (the
+// first version) tests the LOS course of the moment as a straight line: off the route that line
+// crosses ahead of a target the curved way back does not, so the ship resumed, met the target
+// again on the way and re-planned: up to 4 resumes in a passing case, 11 in a slow overtaking.
+//
 // The manoeuvre (Yang's, as in encounter_run.hpp): the fixed starboard rudder rudder_rad until the
 // heading reaches the commanded course, then the PD autopilot holds it. While avoiding, a predicted
 // pass below replan_fraction x D (the turn is not instant) re-plans from the commanded course,
-// only further to starboard. Resume (resume = clear_return, the default): the LOS course back to
-// the route passes every target at >= D, and the course has been held for min_hold_s; then LOS
-// guidance takes over again (resume = past_cpa also waits until every target that caused a plan
-// is past its CPA on the commanded course: the rule of the first version, which kept the ship on
-// its avoidance course for the whole of a slow overtaking: 13 of the 22 cases passed with it, 16
-// with clear_return). A partial return (turning back to the course nearest the LOS course that
-// passes everybody at >= D while the full way back still conflicts) was tried and left out: 15
-// pass with it, and it changed course up to 48 times in one case.
+// only further to starboard. Resume (resume = clear_return, the default): the way back passes
+// every target at >= D, and the course has been held for min_hold_s; then LOS guidance takes over
+// again (resume = past_cpa also waits until every target that caused a plan is past its CPA on the
+// commanded course: the rule of the first version, which kept the ship on its avoidance course for
+// the whole of a slow overtaking). While the way back still conflicts, the ship steps back towards
+// the route at most every min_hold_s: to the course route course + k return_step_rad (k whole)
+// nearest the LOS course, at least one step from the held course, on which everybody passes at
+// >= D (a held course is a straight line, so that test is exact), never past the route course (a
+// held course converging on the route would carry the ship across it, ahead of the traffic it
+// avoids; converging is the LOS way back's job). What the rules give (results/colav-imazu,
+// scripts/imazu-variants.sh): 16 of 22 pass with the first version (weaving: up to 4 resumes in
+// a passing case, 11 in a failing one) and 16 with the default, every passing case one manoeuvre;
+// without the steps the extra distance of the passing cases doubles (56 km summed against 34);
+// steps of 10 degrees pass only 13 (4, 10, 13 and 16 fail besides the overtakings). The six
+// failures (3, 7, 15, 17, 20, 22: an overtaken target at 0.7 of the own speed on the route) end
+// 1.9-6.6 km off the route at the goal, where the first version ended them 290-550 m off,
+// weaving.
 //
 // Measured per target: least distance (refined inside each step), Fujii-Tanaka domain of the own
 // ship violated (and for how long), the target's Safe-Guard Ring entered; per case: the side of
@@ -97,6 +114,13 @@ enum class ImazuResume {
 };
 const char* to_string(ImazuResume r);  // "clear-return", "past-cpa"
 
+// What "the way back" is when the trigger and the resume test it (see above).
+enum class ImazuWayBack {
+  los_path,    // the path LOS guidance takes back to the route (kinematic, 5 s steps)
+  los_course,  // the LOS course of the moment as a straight line (the first version)
+};
+const char* to_string(ImazuWayBack w);  // "los-path", "los-course"
+
 struct ImazuOptions {
   std::vector<int> cases = [] {                      // which cases to run (1..22), in this order
     std::vector<int> v;
@@ -115,6 +139,8 @@ struct ImazuOptions {
   double replan_interval_s = 10.0;        // ... at most this often [s]
   double min_hold_s = 30.0;               // hold an avoidance course at least this long [s]
   ImazuResume resume = ImazuResume::clear_return;  // when LOS guidance takes over again (see above)
+  ImazuWayBack way_back = ImazuWayBack::los_path;   // the way back the trigger and the resume test
+  double return_step_rad = deg_to_rad(30.0);        // step back towards the route in these steps while the way back conflicts; 0 = hold
   double lookahead_lengths = 3.0;         // LOS look-ahead Delta = this x own length (proportional LOS)
   double side_threshold_m = 50.0;         // the first cross-track excursion beyond this names the turn side [m]
   double return_tolerance_m = 50.0;       // back on the route: |cross-track| below this at the goal [m]
@@ -184,6 +210,8 @@ struct ImazuRunResult {
   int plans = 0;                            // plans made (first + re-plans)
   int infeasible_plans = 0;                 // plans with no course passing every target at >= D
   std::optional<double> t_resumed_s;        // last return to LOS guidance
+  int return_steps = 0;                     // course changes back towards the route before a resume
+  int resumes = 0;                          // returns to LOS guidance (1 for one clean manoeuvre)
   double max_starboard_deviation_m = 0.0;   // largest cross-track error to starboard [m]
   double max_port_deviation_m = 0.0;        // ... to port (a positive number) [m]
   ImazuSide turn_side = ImazuSide::none;    // side of the first excursion beyond side_threshold_m
