@@ -3,9 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "guidance/config.hpp"
@@ -82,6 +84,10 @@ CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
   a->add_flag("--no-plots", f.no_plots, "write no PNGs (track.png, encounter-N.png, domain.png; gnuplot not needed)");
   a->add_flag("--no-replay", f.no_replay, "write no HTML replay pages (replay/encounter-N.html)");
   a->add_flag("--quiet", f.quiet, "no summary on stderr (errors and warnings are still printed)");
+  a->add_option("--threads", f.threads, "threads for the targets' tracks, encounters and map; 0 = every hardware thread "
+                                        "(the outputs are the same for any number)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   return a;
 }
 
@@ -97,6 +103,13 @@ int run_analyse(const AnalyseFlags& f) {
   if (!f.no_plots) require_gnuplot("voyage analyse's PNGs (use --no-plots to skip them)");
 
   va::ObservationCollector collector;
+  // An AIS position report takes a line of 40 bytes or more: the files' size bounds the reports.
+  std::uintmax_t bytes = 0;
+  for (const std::string& l : f.logs) {
+    std::error_code ec;
+    if (l != "-" && std::filesystem::is_regular_file(l, ec)) bytes += std::filesystem::file_size(l, ec);
+  }
+  collector.reserve_ais(static_cast<std::size_t>(bytes / 40));
   for (const std::string& l : f.logs) {
     collector.begin_file();
     voyage::VoyageDecoder decoder(collector);
@@ -113,11 +126,16 @@ int run_analyse(const AnalyseFlags& f) {
   };
   const va::Tracks tracks = [&] {
     try {
-      return va::build_tracks(obs, f.own_mmsi, to, [&](const va::Track& own, va::Track& target) {
-        if (own.segments.empty()) return va::thin_track(target);  // no encounter is possible
-        if (!finder) finder.emplace(own, eo, to.step_s);
-        if (finder->add(target) == 0) va::thin_track(target);
-      });
+      // Targets are built on several threads: the finder is made once, by whichever comes first.
+      std::once_flag made;
+      return va::build_tracks(
+          obs, f.own_mmsi, to,
+          [&](const va::Track& own, va::Track& target) {
+            if (own.segments.empty()) return va::thin_track(target);  // no encounter is possible
+            std::call_once(made, [&] { finder.emplace(own, eo, to.step_s); });
+            if (finder->add(target) == 0) va::thin_track(target);
+          },
+          f.threads);
     } catch (const std::invalid_argument& e) {
       throw config_error(e);
     }
@@ -188,7 +206,7 @@ int run_analyse(const AnalyseFlags& f) {
   files.emplace_back("own_ship.csv", va::own_ship_csv(tracks, obs, to.own_max_gap_s));
   const std::string steering = va::own_steering_csv(tracks, obs, to.own_max_gap_s);
   if (!steering.empty()) files.emplace_back("own_steering.csv", steering);  // fit-nomoto's input
-  files.emplace_back("tracks.geojson", va::tracks_geojson(tracks));
+  files.emplace_back("tracks.geojson", va::tracks_geojson(tracks, f.threads));
   files.emplace_back("encounters.geojson", va::encounters_geojson(tracks, enc));
   commit_outputs(f.out_dir, std::move(files), replays);
 

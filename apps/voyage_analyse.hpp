@@ -21,6 +21,7 @@ struct AnalyseFlags {
   bool no_plots = false;                  // no PNGs (gnuplot not needed)
   bool no_replay = false;                 // no HTML replay pages (replay/encounter-N.html)
   bool quiet = false;                     // no summary on stderr
+  int threads = 0;                        // threads for the targets (0 = every hardware thread)
 };
 
 // Registers `analyse` on app; returns the subcommand (test `*sub` after parsing).

@@ -40,7 +40,7 @@ add_library(guidance::voyage_analysis ALIAS guidance_voyage_analysis)
 target_include_directories(guidance_voyage_analysis PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(guidance_voyage_analysis
   PUBLIC guidance::voyage guidance::colav nlohmann_json::nlohmann_json SQLite::SQLite3
-  PRIVATE ${GEOGRAPHICLIB_LIBRARY})
+  PRIVATE ${GEOGRAPHICLIB_LIBRARY} OpenMP::OpenMP_CXX)
 target_compile_options(guidance_voyage_analysis PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(guidance_voyage_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME voyage_analysis)
 # Installed with the package (issue 13): the static library records GeographicLib (private, link

@@ -121,6 +121,16 @@ run 0 stats broken --out fleet-broken
 check "stats: a row that does not parse is reported with its line, the rest is used" \
   sh -c 'grep -q "broken/encounters.csv: line 3: encounter .XX." err.txt && grep -q "1 rows not used" err.txt'
 
+# Threads: targets are built, met and drawn on several threads; every output is the same bytes for
+# any number (six targets, some met and some not, in an order unlike their MMSIs').
+run 0 synth --own-csv run.csv --target 219000031,9000,150,180,6,120 --target 219000007,2000,-3000,45,5,80 \
+  --target 219000019,12000,2500,270,7,200 --target 219000002,15000,-400,0,4,60 --target 219000044,4000,900,200,8,150 \
+  --target 219000013,30000,20000,90,3,40 --out many.nmea --quiet
+run 0 analyse many.nmea --own-length-m 161 --config wide.yaml --out t1 --threads 1 --no-plots --quiet
+run 0 analyse many.nmea --own-length-m 161 --config wide.yaml --out t2 --threads 2 --no-plots --quiet
+check "threads: several encounters to order" python3 -c "import csv; assert len(list(csv.DictReader(open('t1/encounters.csv')))) >= 3"
+check "threads: 1 and 2 threads write the same files, byte for byte" diff -r t1 t2
+
 # Faults: every corrupted line is rejected by the decoder, nothing else is; the seed fixes the log.
 run 0 synth --own-csv run.csv --target 219000001,9000,150,180,6,120 --corrupt 0.01 --seed 7 --out bad.nmea
 corrupted=$(sed -n 's/.* \([0-9]*\) corrupted.*/\1/p' err.txt)

@@ -1,5 +1,7 @@
 #include "voyage/analysis/analysis_outputs.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -102,35 +104,33 @@ std::string encounter_series_csv(const EncounterResult& r) {
 // A JSON string (names are from AIS: six-bit text, but escape anyway).
 std::string json_string(const std::string& v) { return nlohmann::json(v).dump(); }
 
-std::string tracks_geojson(const Tracks& t) {
+std::string tracks_geojson(const Tracks& t, int threads) {
   // Written by hand, not through a JSON tree: a day of 500 targets is millions of vertices.
   std::string o = "{\"type\": \"FeatureCollection\", \"features\": [";
-  bool first_feature = true;
   if (t.frame) {
-    auto add = [&](const Track& tr) {
+    // Every feature is written as ",\n{...}" into its track's part; the first comma goes below.
+    auto add = [&](std::string& part, const Track& tr) {
       // The own track at every tick; a target's at most one vertex per 10 s (and its last): a
       // chart needs no more, and the file stays in proportion to the voyage, not to the clock.
       // A thinned target (thin_track) already holds these vertices as its outline.
       auto line = [&](const TrackOutline& s) {
         if (s.samples < 2) return;  // a LineString needs two positions
-        o += first_feature ? "\n" : ",\n";
-        first_feature = false;
-        o += "{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": [";
+        part += ",\n{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": [";
         for (std::size_t k = 0; k < s.vertices.size(); ++k) {
           const TrackSample& x = s.vertices[k];
           const LocalFrame::LatLon g = t.frame->to_geodetic(x.north_m, x.east_m);
           // Seven decimals (1 cm), trailing zeros dropped, NaN as a string: the decoder's JSON
           // number writer (an integer path; exact fixed-precision to_chars cost ~500 instructions).
-          o += k ? ", [" : "[";
-          voyage::append_json_number(o, g.lon_deg, 7);
-          o += ", ";
-          voyage::append_json_number(o, g.lat_deg, 7);
-          o += ']';
+          part += k ? ", [" : "[";
+          voyage::append_json_number(part, g.lon_deg, 7);
+          part += ", ";
+          voyage::append_json_number(part, g.lat_deg, 7);
+          part += ']';
         }
-        o += "]}, \"properties\": {\"mmsi\": " + std::to_string(tr.mmsi) + ", \"own\": " + (tr.own ? "true" : "false") +
-             ", \"name\": " + json_string(name_of(tr)) + ", \"source\": " + json_string(tr.source) + ", \"start_utc\": \"" +
-             iso_utc(s.vertices.front().t) + "\", \"end_utc\": \"" + iso_utc(s.vertices.back().t) +
-             "\", \"samples\": " + std::to_string(s.samples) + "}}";
+        part += "]}, \"properties\": {\"mmsi\": " + std::to_string(tr.mmsi) + ", \"own\": " + (tr.own ? "true" : "false") +
+                ", \"name\": " + json_string(name_of(tr)) + ", \"source\": " + json_string(tr.source) +
+                ", \"start_utc\": \"" + iso_utc(s.vertices.front().t) + "\", \"end_utc\": \"" +
+                iso_utc(s.vertices.back().t) + "\", \"samples\": " + std::to_string(s.samples) + "}}";
       };
       if (!tr.outline.empty()) {
         for (const TrackOutline& s : tr.outline) line(s);
@@ -138,8 +138,23 @@ std::string tracks_geojson(const Tracks& t) {
         for (const TrackSegment& seg : tr.segments) line(outline_of(seg, tr.own ? 1 : 10));
       }
     };
-    add(t.own);
-    for (const Track& tr : t.targets) add(tr);
+    std::vector<std::string> parts(1 + t.targets.size());
+    const auto n = static_cast<long long>(parts.size());
+    const int team = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(team) if (n > 1)
+    for (long long k = 0; k < n; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      add(parts[i], i == 0 ? t.own : t.targets[i - 1]);  // to_geodetic and the writers are pure
+    }
+    std::size_t size = o.size();
+    for (const std::string& p : parts) size += p.size();
+    o.reserve(size + 8);
+    const std::size_t first = o.size();
+    for (std::string& p : parts) {
+      o += p;
+      std::string().swap(p);
+    }
+    if (o.size() > first) o.erase(first, 1);  // the first feature's comma
   }
   o += "\n]}\n";
   return o;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -405,6 +406,7 @@ struct EncounterFinder::Impl {
   TickIndex own;
   EncounterResult result;
   std::uint64_t unusable = 0;
+  std::mutex mutex;  // add() is called from several threads (build_tracks' hook); guards the two above
 };
 
 EncounterFinder::EncounterFinder(const Track& own, const EncounterOptions& options, double step_s)
@@ -428,28 +430,34 @@ std::size_t EncounterFinder::add(const Track& target) {
   Impl& f = *impl_;
   const TickIndex ticks = index_ticks(target, f.step_s);
   if (ticks.empty()) return 0;
-  ++f.result.counts.targets;
+  // The scan reads only what the constructor set; the result is touched under the lock.
   RunScan scan = scan_runs(f.own, ticks, f.length.m, f.options);
-  f.unusable += scan.unusable_ticks;
-  if (scan.runs.empty()) ++f.result.counts.targets_never_in_range;
-  std::size_t found = 0;
+  std::vector<Encounter> found;
+  std::uint64_t short_runs = 0;
   for (Run& run : scan.runs) {
     if (run.duration_s() + kTimeSlackS < f.options.min_duration_s) {
-      ++f.result.counts.short_runs;
+      ++short_runs;
       continue;
     }
-    f.result.encounters.push_back(make_encounter(target.mmsi, std::move(run), f.options, f.step_s));
-    ++found;
+    found.push_back(make_encounter(target.mmsi, std::move(run), f.options, f.step_s));
   }
-  return found;
+  const std::lock_guard<std::mutex> lock(f.mutex);
+  ++f.result.counts.targets;
+  f.unusable += scan.unusable_ticks;
+  if (scan.runs.empty()) ++f.result.counts.targets_never_in_range;
+  f.result.counts.short_runs += short_runs;
+  for (Encounter& e : found) f.result.encounters.push_back(std::move(e));
+  return found.size();
 }
 
 EncounterResult EncounterFinder::finish() && {
   Impl& f = *impl_;
   EncounterResult result = std::move(f.result);
-  // Targets come by MMSI; a stable sort keeps that order among encounters starting together.
-  std::stable_sort(result.encounters.begin(), result.encounters.end(), [](const Encounter& a, const Encounter& b) {
-    return a.series.front().t < b.series.front().t;
+  // By start time, then MMSI (targets arrive from several threads in no set order; one target's
+  // encounters never start together).
+  std::sort(result.encounters.begin(), result.encounters.end(), [](const Encounter& a, const Encounter& b) {
+    if (a.series.front().t != b.series.front().t) return a.series.front().t < b.series.front().t;
+    return a.target_mmsi < b.target_mmsi;
   });
   if (f.unusable > 0)
     result.notes.push_back(std::to_string(f.unusable) +

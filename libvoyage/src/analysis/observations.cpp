@@ -137,8 +137,18 @@ using Value = std::variant<std::monostate, std::int64_t, double, bool, std::stri
 
 class RecordFields {
  public:
-  void clear() { items_.clear(); }
-  void set(std::string_view key, Value v) { items_.emplace_back(std::string(key), std::move(v)); }
+  // The pairs are kept from record to record and reassigned: a key longer than the strings' inline
+  // buffer then costs no allocation per field (a day's log has 50 million fields).
+  void clear() { n_ = 0; }
+  void set(std::string_view key, Value v) {
+    if (n_ < items_.size()) {
+      items_[n_].first.assign(key);
+      items_[n_].second = std::move(v);
+    } else {
+      items_.emplace_back(std::string(key), std::move(v));
+    }
+    ++n_;
+  }
 
   bool has(std::string_view key) const { return find(key) != nullptr; }
   // An integer or real field; empty when absent, null, not a number or not finite.
@@ -168,11 +178,12 @@ class RecordFields {
  private:
   // A record has a few dozen fields at most: a linear search beats a map here.
   const Value* find(std::string_view key) const {
-    for (const auto& [k, v] : items_)
-      if (k == key) return &v;
+    for (std::size_t i = 0; i < n_; ++i)
+      if (items_[i].first == key) return &items_[i].second;
     return nullptr;
   }
   std::vector<std::pair<std::string, Value>> items_;
+  std::size_t n_ = 0;  // the record's fields: the first n_ of items_
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -555,6 +566,8 @@ ObservationCollector::~ObservationCollector() = default;
 
 // A record left open by the previous file cannot be finished by the next one.
 void ObservationCollector::begin_file() { impl_->open = false; }
+
+void ObservationCollector::reserve_ais(std::size_t n) { impl_->out.ais.reserve(n); }
 
 Observations ObservationCollector::take() {
   Observations out = std::move(impl_->out);

@@ -5,8 +5,11 @@
 #include <GeographicLib/LocalCartesian.hpp>
 #include <GeographicLib/Math.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <numbers>
 #include <set>
@@ -471,10 +474,10 @@ void build_own(Tracks& out, const Observations& obs, const OwnSource& own, const
 }
 
 void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint32_t> own_mmsi,
-                   const TrackOptions& options, const TargetHook& on_target) {
+                   const TrackOptions& options, const TargetHook& on_target, int threads) {
   // Indices into obs.ais, not copies of the points: each target's points are made only while its
   // track is built (a day of 500 targets is 4.3 million reports).
-  std::map<std::uint32_t, std::vector<std::size_t>> by_mmsi;  // ascending MMSI, input order within
+  std::map<std::uint32_t, std::vector<std::size_t>> grouped;  // ascending MMSI, input order within
   // The own ship is --own-mmsi, else the VDO sender. With --own-mmsi naming another ship, the
   // logging ship (the VDO sender) is one of the targets that ship met; otherwise its VDO reports,
   // and any VDM report of its own MMSI, are the own ship and never a target.
@@ -482,29 +485,58 @@ void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint
   for (const AisPosition& a : obs.ais) {
     if (own && a.mmsi == *own) continue;
     if (a.own_ship && !own_mmsi) continue;
-    by_mmsi[a.mmsi].push_back(static_cast<std::size_t>(&a - obs.ais.data()));
+    grouped[a.mmsi].push_back(static_cast<std::size_t>(&a - obs.ais.data()));
   }
-  for (auto& [mmsi, indices] : by_mmsi) {
-    std::vector<RawPoint> points;
-    points.reserve(indices.size());
-    for (const std::size_t i : indices) points.push_back(raw_from(obs.ais[i]));
-    std::vector<std::size_t>().swap(indices);
-    Built b = build(std::move(points), *out.frame, options.max_gap_s, options);
-    if (b.track.segments.empty()) {
-      out.notes.push_back("target MMSI " + std::to_string(mmsi) + " dropped, no sample on the clock: " + counts_text(b));
-      continue;
+  std::vector<std::pair<std::uint32_t, std::vector<std::size_t>>> by_mmsi;
+  by_mmsi.reserve(grouped.size());
+  for (auto& [mmsi, indices] : grouped) by_mmsi.emplace_back(mmsi, std::move(indices));
+  grouped.clear();
+
+  // Each target is built (and handed to the hook) on its own, on any thread; the tracks and the
+  // notes are then stored in MMSI order, so the result does not depend on the thread count.
+  struct Slot {
+    std::optional<Track> track;
+    std::vector<std::string> notes;
+  };
+  std::vector<Slot> slots(by_mmsi.size());
+  std::vector<std::exception_ptr> errors(by_mmsi.size());
+  const auto n = static_cast<long long>(by_mmsi.size());
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(team) if (n > 1)
+  for (long long k = 0; k < n; ++k) {
+    const auto idx = static_cast<std::size_t>(k);
+    try {
+      auto& [mmsi, indices] = by_mmsi[idx];
+      Slot& slot = slots[idx];
+      std::vector<RawPoint> points;
+      points.reserve(indices.size());
+      for (const std::size_t i : indices) points.push_back(raw_from(obs.ais[i]));
+      std::vector<std::size_t>().swap(indices);
+      Built b = build(std::move(points), *out.frame, options.max_gap_s, options);
+      if (b.track.segments.empty()) {
+        slot.notes.push_back("target MMSI " + std::to_string(mmsi) + " dropped, no sample on the clock: " + counts_text(b));
+        continue;
+      }
+      // Many reports that cannot be reached at sea speed: two transmitters on one MMSI, or a bad GPS.
+      if (b.track.counts.outliers >= 5 && 10 * b.track.counts.outliers >= b.track.counts.raw)
+        slot.notes.push_back("target MMSI " + std::to_string(mmsi) + ": " + std::to_string(b.track.counts.outliers) +
+                             " of " + std::to_string(b.track.counts.raw) +
+                             " reports dropped as outliers (positions out of reach at sea speed): two ships on one "
+                             "MMSI, or bad positions; the track keeps the consistent part");
+      b.track.mmsi = mmsi;
+      b.track.source = obs.vdo_mmsi && mmsi == *obs.vdo_mmsi ? "AIS VDO (the logging ship)" : "AIS VDM";
+      b.track.statics = statics_of(obs, mmsi);
+      if (on_target) on_target(out.own, b.track);
+      slot.track = std::move(b.track);
+    } catch (...) {
+      errors[idx] = std::current_exception();  // an exception must not leave an OpenMP region
     }
-    // Many reports that cannot be reached at sea speed: two transmitters on one MMSI, or a bad GPS.
-    if (b.track.counts.outliers >= 5 && 10 * b.track.counts.outliers >= b.track.counts.raw)
-      out.notes.push_back("target MMSI " + std::to_string(mmsi) + ": " + std::to_string(b.track.counts.outliers) + " of " +
-                          std::to_string(b.track.counts.raw) +
-                          " reports dropped as outliers (positions out of reach at sea speed): two ships on one MMSI, "
-                          "or bad positions; the track keeps the consistent part");
-    b.track.mmsi = mmsi;
-    b.track.source = obs.vdo_mmsi && mmsi == *obs.vdo_mmsi ? "AIS VDO (the logging ship)" : "AIS VDM";
-    b.track.statics = statics_of(obs, mmsi);
-    if (on_target) on_target(out.own, b.track);
-    out.targets.push_back(std::move(b.track));
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);  // the first target's, whatever the threads
+  for (Slot& slot : slots) {
+    for (std::string& note : slot.notes) out.notes.push_back(std::move(note));
+    if (slot.track) out.targets.push_back(std::move(*slot.track));
   }
   out.notes.push_back("targets: " + std::to_string(out.targets.size()) + " tracks of " + std::to_string(by_mmsi.size()) +
                       " MMSIs");
@@ -520,12 +552,12 @@ Track build_track(std::vector<RawPoint> points, const LocalFrame& frame, double 
 }
 
 Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mmsi, const TrackOptions& options,
-                    const TargetHook& on_target) {
+                    const TargetHook& on_target, int threads) {
   check_options(options);
   Tracks out;
   const OwnSource own = choose_own(obs, own_mmsi, options, out.notes);
   build_own(out, obs, own, options);
-  if (out.frame) build_targets(out, obs, own.mmsi, options, on_target);
+  if (out.frame) build_targets(out, obs, own.mmsi, options, on_target, threads);
   return out;
 }
 

@@ -38,7 +38,9 @@ std::string own_steering_csv(const Tracks& t, const Observations& obs, double ma
 // The tracks as GeoJSON: one LineString feature per segment with mmsi, own, name, start_utc,
 // end_utc, samples (ticks on the clock); [lon, lat] in WGS84 (RFC 7946), 7 decimals. The own track
 // has a vertex per tick, a target's one per 10 ticks and its last. Empty without a frame.
-std::string tracks_geojson(const Tracks& t);
+// Each track's features are written on `threads` OpenMP threads (0 = OpenMP's default) and joined
+// in order: the same bytes for any number.
+std::string tracks_geojson(const Tracks& t, int threads = 0);
 
 // One Point per encounter at the target's position at the closest approach, with the encounter's
 // figures as properties (NaN as the string "NaN": JSON has no literal for it).

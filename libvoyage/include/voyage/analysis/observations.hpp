@@ -126,6 +126,9 @@ class ObservationCollector : public RecordSink {
   ~ObservationCollector() override;
   // A new input file: line numbers restart; the clock carries on (the files are of one voyage).
   void begin_file();
+  // Room for n AIS position reports, so that a day's 4 million are not copied at every growth of
+  // the array (a hint: more are taken, fewer waste only untouched address space).
+  void reserve_ais(std::size_t n);
   Observations take();  // what was collected; the collector is empty afterwards
 
   void begin_record(const RecordHeader& header) override;
