@@ -53,6 +53,19 @@ done
 # The MMG ships: gains tuned on the Nomoto Mariner (as K1, K2: Delta = K2*u/K1 moves with the
 # ship's speed) and tuned on each ship directly, both run on that ship, with the limit-cycle check.
 read -r nk1 nk2 < <(python3 -c "import json; d = json.load(open('$raw/tune-nomoto.json')); print(repr(d['K1']), repr(d['K2']))")
+# The middle way: a Nomoto ship fitted by fit-nomoto to a 5 deg rudder step of the MMG ship
+# (from its trim, 600 s), tuned on, then replayed on the ship.
+for s in kvlcc2 yang-container; do
+  read -r len spd trim < <(python3 -c "import json; d = json.load(open('$raw/$s-tc-stbd.json')); print(d['ship']['length_m'], d['approach_speed_mps'], d['trim']['delta_deg'])")
+  cmd=$(python3 -c "print($trim + 5)")
+  "$bin/maneuver" turning-circle --ship "$s" --rudder-deg "$cmd" --duration-s 600 --csv "$raw/$s-step-5.csv" \
+    --json "$raw/$s-step-5-tc.json" --quiet 2>/dev/null
+  "$bin/fit-nomoto" "$raw/$s-step-5.csv" --delta-bias-deg "$(python3 -c "print(-($trim))")" --length-m "$len" --speed-mps "$spd" \
+    --ship-out "$raw/$s-fitted-5deg.yaml" --json "$raw/$s-step-5-fit.json" --quiet 2>/dev/null
+  "$bin/tune-los" --ship "$raw/$s-fitted-5deg.yaml" --quiet --json "$raw/tune-$s-fitted.json"
+  read -r k1 k2 < <(python3 -c "import json; d = json.load(open('$raw/tune-$s-fitted.json')); print(repr(d['K1']), repr(d['K2']))")
+  "$bin/sim-los" --ship "$s" --K1 "$k1" --K2 "$k2" --quiet --json "$raw/fitted-gains-on-$s.json" 2>/dev/null
+done
 for s in kvlcc2 yang-container; do
   "$bin/tune-los" --ship "$s" --quiet --json "$raw/tune-$s.json"
   "$bin/sim-los" --ship "$s" --K1 "$nk1" --K2 "$nk2" --quiet --json "$raw/nomoto-gains-on-$s.json" 2>/dev/null

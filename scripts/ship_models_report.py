@@ -132,12 +132,25 @@ md.append("")
 md.append("## Gains tuned on the Nomoto Mariner, tried on the MMG ships\n")
 md.append("The same coastal scenario (0.75 m/s cross current, 100 m start offset, 10 m corridor) on KVLCC2 (full scale) and on "
           "seed 000's container ship: the Nomoto Mariner's tuned K1, K2 replayed (with the paper law Delta = K2*u/K1 moves "
-          "with the ship's speed), against the ship's own GA optimum; each run with the limit-cycle check of sim-los.\n")
+          "with the ship's speed); the middle way, K1, K2 tuned on a Nomoto ship that `fit-nomoto` fitted to a 5° rudder "
+          "step of the MMG ship (from its trim, 600 s; K and T below), replayed on the ship; and the ship's own GA "
+          "optimum; each run with the limit-cycle check of sim-los.\n")
+fits = []
+for sname in ("kvlcc2", "yang-container"):
+    try:
+        f = load(f"{sname}-step-5-fit.json")
+    except FileNotFoundError:
+        continue
+    fits.append(f"{sname}: K = {f['K_per_s']:.4f} 1/s, T = {f['T_s']:.1f} s (rms residual {f['rms_residual_degps']:.2e} °/s)")
+if fits:
+    md.append("Fitted to the 5° step: " + "; ".join(fits) + ".\n")
 md.append("| ship | gains | Delta [m] | J | max \\|Pe\\| after settling [m] | rudder RMS [deg] | saturated [s] | limit cycle |")
 md.append("|---|---|---|---|---|---|---|---|")
 for sname in ("kvlcc2", "yang-container"):
     try:
-        rows = (("Nomoto Mariner's", load(f"nomoto-gains-on-{sname}.json")), ("own GA optimum", load(f"own-gains-on-{sname}.json")))
+        rows = (("Nomoto Mariner's", load(f"nomoto-gains-on-{sname}.json")),
+                ("tuned on its Nomoto fit (5° step)", load(f"fitted-gains-on-{sname}.json")),
+                ("own GA optimum", load(f"own-gains-on-{sname}.json")))
     except FileNotFoundError:
         continue
     for label, r in rows:
@@ -145,4 +158,20 @@ for sname in ("kvlcc2", "yang-container"):
         md.append(f"| {sname} | {label} | {r['lookahead_m']:.1f} | {r['J']:.2f} | {r['max_abs_cross_track_after_settling_m']:.1f} | "
                   f"{r['rudder_rms_deg']:.2f} | {r['saturation_time_s']:.0f} | {'yes' if lc.get('detected') else 'no'} |")
 md.append("")
+# What the middle way gives, read off the table.
+verdicts = []
+for sname in ("kvlcc2", "yang-container"):
+    try:
+        fit_run, own_run = load(f"fitted-gains-on-{sname}.json"), load(f"own-gains-on-{sname}.json")
+    except FileNotFoundError:
+        continue
+    if (fit_run.get("limit_cycle") or {}).get("detected"):
+        verdicts.append(f"on {sname} the gains tuned on the fit end in a rudder-saturated limit cycle, as the Nomoto "
+                        f"Mariner's do: a first-order fit to one small step does not carry this ship's closed loop, "
+                        f"tune on the ship")
+    else:
+        verdicts.append(f"on {sname} the gains tuned on the fit give J {fit_run['J']:.2f} against the ship's own "
+                        f"optimum {own_run['J']:.2f}: tuning on the fit and checking on the ship is enough there")
+if verdicts:
+    md.append("The middle way: " + "; ".join(verdicts) + ".\n")
 (out / "README.md").write_text("\n".join(md) + "\n")
