@@ -79,12 +79,12 @@ bool conflicts(const ApproachAhead& a, double limit_m, double horizon_s) {
 
 // The way LOS guidance (the look-ahead law, which run_on uses) takes from `p` (imazu.hpp, way_back
 // = los-path): the ship on the LOS course at once and at constant speed, integrated with
-// kWayBackStep_s steps up to `horizon_s`; path[k] is the position at k * kWayBackStep_s. Kinematic on purpose (no turn lag): it is the path the
-// guidance law asks for, as a straight line is the course it asks for.
+// kWayBackStep_s steps up to `horizon_s`; path[k] is the position at k * kWayBackStep_s.
+// Kinematic on purpose (no turn lag): it is the path the guidance law asks for, as a straight line
+// is the course it asks for. 10 s steps gave the same decisions in all 22 cases as 5 s steps.
 constexpr double kWayBackStep_s = 10.0;
 constexpr double kWayBackCheck_s = 1.0;  // how often the way back is predicted and tested
-constexpr double kOnRoute_m = 10.0;
-constexpr double kMinReturnChange_rad = 3.14159265358979323846 / 180.0;  // a step back changes course by 1 deg or more       // closer to the route than this, the way back is the LOS course
+constexpr double kOnRoute_m = 10.0;      // closer to the route than this, the way back is the LOS course
 
 void predict_way_back(std::vector<Vec2>& path, Vec2 p, const guidance::Leg& leg, double lookahead_m, double speed,
                       double drift, double horizon_s) {
@@ -347,7 +347,7 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
       const bool on_path = done && use_path(pe);
       const bool tested = done && (!on_path || k % check_every == 0);
       done = tested;
-      if (on_path) predict_way_back(way, p, L, lp.lookahead_m, speed, drift, o.tcpa_trigger_s);
+      if (on_path && tested) predict_way_back(way, p, L, lp.lookahead_m, speed, drift, o.tcpa_trigger_s);
       for (std::size_t i = 0; done && i < nt; ++i)
         if (on_path ? conflicts_on_path(way, now[i], d, o.tcpa_trigger_s).has_value()
                     : conflicts(approach_on(p, course_los, speed, now[i]), d, o.tcpa_trigger_s))
@@ -366,9 +366,9 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         const double to = los_rel * pe.cross_track < 0.0 ? 0.0 : los_rel;
         const double step = o.return_step_rad;
         const double dir = to < from ? 1.0 : -1.0;  // from the LOS end towards the held course
-        const double k_first = dir > 0.0 ? std::ceil(to / step - 1e-9) : std::floor(to / step + 1e-9);
-        for (double k = k_first; dir * (from - k * step) >= step - 1e-9; k += dir) {
-          const double c = L.course + k * step;
+        const double j_first = dir > 0.0 ? std::ceil(to / step - 1e-9) : std::floor(to / step + 1e-9);
+        for (double j = j_first; dir * (from - j * step) >= step - 1e-9; j += dir) {
+          const double c = L.course + j * step;
           bool clear = true;
           for (std::size_t i = 0; clear && i < nt; ++i)
             clear = !conflicts(approach_on(p, c, speed, now[i]), d, o.tcpa_trigger_s);
