@@ -199,7 +199,7 @@ const char* kChoices =
     "  imazu.min_hold_s (past-cpa: also every target that caused a plan is past its CPA on the commanded course).\n"
     "  While the way back still conflicts, the ship steps back towards the route every imazu.min_hold_s: to the\n"
     "  course of the grid route course + k x imazu.return_step_deg nearest the LOS course on which everybody passes\n"
-    "  at >= D (0 = hold the avoidance course). The first version tested the LOS course of the moment as a straight\n"
+    "  at >= D over twice the horizon (0 = hold the avoidance course). The first version tested the LOS course of the moment as a straight\n"
     "  line (imazu.way_back: los-course): off the route that line crosses ahead of a target the curved way back does\n"
     "  not, so the ship resumed, met the target again and re-planned: up to 4 resumes in a passing case, 11 in a slow\n"
     "  overtaking (COLREG Rule 8(b): avoid a succession of small alterations). Step courses stop at the route course:\n"

@@ -106,6 +106,16 @@ printf 'imazu:\n  way_back: los-course\n  return_step_deg: 0\n' > first.yaml
 run 0 imazu --case 4 --config first.yaml --no-plots --no-replay --out resume-first
 check "case 4 with the straight-line way back resumes more than once" csvc resume-first/cases.csv \
   "int(rows[0]['resumes']) > 1 and rows[0]['return_steps'] == '0'"
+# The steps back: in case 3 (a slow overtaking) the ship steps back to the route course once it
+# passes the target at D, overtakes and returns; holding the Yang course (return_step_deg: 0) it
+# diverges until the goal.
+run 0 imazu --case 3 --no-plots --no-replay --out steps-default
+check "case 3 passes with a step back to the route course" csvc steps-default/cases.csv \
+  "rows[0]['passed'] == '1' and int(rows[0]['return_steps']) >= 1 and rows[0]['resumes'] == '1'"
+printf 'imazu:\n  return_step_deg: 0\n' > hold.yaml
+run 0 imazu --case 3 --config hold.yaml --no-plots --no-replay --out steps-hold
+check "case 3 holding the avoidance course ends far off the route" csvc steps-hold/cases.csv \
+  "rows[0]['passed'] == '0' and float(rows[0]['final_cross_track_m']) > 1852"
 printf 'imazu:\n  resume: past-cpa\n' > pastcpa.yaml
 run 0 imazu --case 4 --config pastcpa.yaml --no-plots --no-replay --out resume-past
 check "past-cpa resumes later, or never" python3 - <<'PY'

@@ -85,6 +85,11 @@ bool conflicts(const ApproachAhead& a, double limit_m, double horizon_s) {
 constexpr double kWayBackStep_s = 10.0;
 constexpr double kWayBackCheck_s = 1.0;  // how often the way back is predicted and tested
 constexpr double kOnRoute_m = 10.0;      // closer to the route than this, the way back is the LOS course
+// A step back is held until the way back clears, which can be longer than the trigger's horizon:
+// its course is tested over this many horizons (with one, the route course taken in case 10 met a
+// target from beyond the horizon at 736 m).
+constexpr double kReturnHorizonFactor = 2.0;
+constexpr double kMinParallelChange_rad = 3.14159265358979323846 / 180.0;  // back to the route course: 1 deg or more
 
 void predict_way_back(std::vector<Vec2>& path, Vec2 p, const guidance::Leg& leg, double lookahead_m, double speed,
                       double drift, double horizon_s) {
@@ -358,7 +363,8 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         // Step back towards the route: the course of the grid route course + k return_step_rad
         // nearest the LOS course (between it and the held course, a whole step or more from the
         // latter: a step back is a change of course, not a trim) on which everybody passes at
-        // >= D. A held course is a straight line, so this test is exact.
+        // >= D over kReturnHorizonFactor horizons. A held course is a straight line, so this test
+        // is exact.
         const double from = guidance::ssa(course_cmd - L.course);
         // Never past the route course: a held course converging on the route would carry the
         // ship across it, ahead of the traffic it avoids; the LOS way back does the converging.
@@ -367,11 +373,13 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         const double step = o.return_step_rad;
         const double dir = to < from ? 1.0 : -1.0;  // from the LOS end towards the held course
         const double j_first = dir > 0.0 ? std::ceil(to / step - 1e-9) : std::floor(to / step + 1e-9);
-        for (double j = j_first; dir * (from - j * step) >= step - 1e-9; j += dir) {
+        // The route course itself (j = 0) may be nearer than a step: an overtaking ship whose Yang
+        // course is 19 degrees off would otherwise hold it, diverging, until the goal (case 3).
+        for (double j = j_first; dir * (from - j * step) >= (j == 0.0 ? kMinParallelChange_rad : step - 1e-9); j += dir) {
           const double c = L.course + j * step;
           bool clear = true;
           for (std::size_t i = 0; clear && i < nt; ++i)
-            clear = !conflicts(approach_on(p, c, speed, now[i]), d, o.tcpa_trigger_s);
+            clear = !conflicts(approach_on(p, c, speed, now[i]), d, kReturnHorizonFactor * o.tcpa_trigger_s);
           if (clear) {
             course_cmd = c;
             turning = false;  // the autopilot turns back (to port) and holds it

@@ -55,17 +55,18 @@
 // commanded course: the rule of the first version, which kept the ship on its avoidance course for
 // the whole of a slow overtaking). While the way back still conflicts, the ship steps back towards
 // the route at most every min_hold_s: to the course route course + k return_step_rad (k whole)
-// nearest the LOS course, at least one step from the held course, on which everybody passes at
-// >= D (a held course is a straight line, so that test is exact), never past the route course (a
-// held course converging on the route would carry the ship across it, ahead of the traffic it
-// avoids; converging is the LOS way back's job). What the rules give (results/colav-imazu,
-// scripts/imazu-variants.sh): 16 of 22 pass with the first version (weaving: up to 4 resumes in
-// a passing case, 11 in a failing one) and 16 with the default, every passing case one manoeuvre;
-// without the steps the extra distance of the passing cases doubles (56 km summed against 34);
-// steps of 10 degrees pass only 13 (4, 10, 13 and 16 fail besides the overtakings). The six
-// failures (3, 7, 15, 17, 20, 22: an overtaken target at 0.7 of the own speed on the route) end
-// 1.9-6.6 km off the route at the goal, where the first version ended them 290-550 m off,
-// weaving.
+// nearest the LOS course, at least one step from the held course (the route course itself: 1
+// degree or more), on which everybody passes at >= D over twice the trigger horizon (a step is
+// held until the way back clears; a held course is a straight line, so that test is exact), never
+// past the route course (a held course converging on the route would carry the ship across it,
+// ahead of the traffic it avoids; converging is the LOS way back's job). What the rules give
+// (results/colav-imazu, scripts/imazu-variants.sh): 16 of 22 pass with the first version
+// (weaving: up to 4 resumes in a passing case, 11 in a failing one) and 17 with the default,
+// every passing case one manoeuvre; without the steps 16 pass and the extra distance of the
+// passing cases is 56 km summed against 35; any step from 10 to 90 degrees passes the same 17.
+// The five failures (7, 15, 17, 20, 22: an overtaken target at 0.7 of the own speed on the route
+// and one or two more) end 2.0-2.9 km off the route at the goal, where the first version ended
+// them 290-550 m off, weaving.
 //
 // Measured per target: least distance (refined inside each step), Fujii-Tanaka domain of the own
 // ship violated (and for how long), the target's Safe-Guard Ring entered; per case: the side of
