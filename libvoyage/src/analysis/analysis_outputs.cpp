@@ -117,7 +117,7 @@ std::string tracks_geojson(const Tracks& t, int threads) {
         if (s.samples < 2) return;  // a LineString needs two positions
         part += ",\n{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": [";
         for (std::size_t k = 0; k < s.vertices.size(); ++k) {
-          const TrackSample& x = s.vertices[k];
+          const TrackVertex& x = s.vertices[k];
           const LocalFrame::LatLon g = t.frame->to_geodetic(x.north_m, x.east_m);
           // Seven decimals (1 cm), trailing zeros dropped, NaN as a string: the decoder's JSON
           // number writer (an integer path; exact fixed-precision to_chars cost ~500 instructions).

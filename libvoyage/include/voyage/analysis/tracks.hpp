@@ -76,10 +76,16 @@ struct TrackCounts {
   std::uint64_t samples = 0;     // clock ticks in them (both kept when the track is thinned)
 };
 
+// A vertex of an outline: where and when, no more (a day's outlines are 4 million of them).
+struct TrackVertex {
+  UtcSeconds t = 0.0;
+  double north_m = 0.0, east_m = 0.0;
+};
+
 // A segment drawn with fewer vertices: its samples at every k-th tick and its last (not
 // consecutive ticks: for maps and plots, not for sample_at).
 struct TrackOutline {
-  std::vector<TrackSample> vertices;
+  std::vector<TrackVertex> vertices;
   std::size_t samples = 0;  // clock ticks of the segment it stands for
 };
 
