@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <thread>
 #include <vector>
 
 #include "voyage/analysis/analysis_outputs.hpp"
@@ -90,4 +91,48 @@ TEST_CASE("thinning targets without encounters changes no output", "[voyage][tra
   run.version = "test";
   CHECK(va::statistics_json(run, obs, thin, r_thin).dump() == va::statistics_json(run, obs, full, r_full).dump());
   CHECK(va::encounters_geojson(thin, r_thin) == va::encounters_geojson(full, r_full));
+}
+
+TEST_CASE("targets added from several threads in any order give find_encounters' result", "[voyage][encounters][threads]") {
+  // build_tracks calls the finder from OpenMP threads in no set order: the encounters must still
+  // come by start time, then MMSI (several here start at the same tick), with the same counts.
+  va::EncounterOptions eo;
+  eo.own_length_m = 100.0;
+  va::Tracks t;
+  t.frame.emplace(58.0, 10.0);
+  t.own = track(0, {straight(1e9, 1800, 0.0, 0.0, 0.0, 5.0)});  // north at 5 m/s for 30 min
+  for (std::uint32_t i = 0; i < 24; ++i) {
+    const double north0 = 5000.0 + 1500.0 * static_cast<double>(i % 6);  // pairs of four start together
+    if (i % 4 == 3) {
+      t.targets.push_back(track(219000100 + i, {straight(1e9, 1800, north0, 40000.0, M_PI, 5.0)}));  // never met
+    } else {
+      t.targets.push_back(track(219000100 + i, {straight(1e9, 1800, north0, 150.0 + 50.0 * (i % 3), M_PI, 5.0)}));
+    }
+  }
+  const va::EncounterResult sequential = va::find_encounters(t, eo, 1.0);
+  REQUIRE(sequential.encounters.size() >= 12);
+  bool tie = false;
+  for (std::size_t k = 1; k < sequential.encounters.size(); ++k)
+    tie = tie || sequential.encounters[k].series.front().t == sequential.encounters[k - 1].series.front().t;
+  REQUIRE(tie);  // the MMSI tie-break is exercised
+
+  va::EncounterFinder finder(t.own, eo, 1.0);
+  const auto half = [&](std::size_t from) {
+    for (std::size_t k = t.targets.size(); k-- > 0;)  // backwards, interleaved with the other thread
+      if (k % 2 == from) finder.add(t.targets[k]);
+  };
+  std::thread a(half, 0), b(half, 1);
+  a.join();
+  b.join();
+  const va::EncounterResult parallel = std::move(finder).finish();
+  REQUIRE(parallel.encounters.size() == sequential.encounters.size());
+  for (std::size_t k = 0; k < parallel.encounters.size(); ++k) {
+    INFO("encounter " << k);
+    CHECK(parallel.encounters[k].target_mmsi == sequential.encounters[k].target_mmsi);
+    CHECK(parallel.encounters[k].series.front().t == sequential.encounters[k].series.front().t);
+    CHECK(parallel.encounters[k].closest_approach_m == sequential.encounters[k].closest_approach_m);
+  }
+  CHECK(parallel.counts.targets == sequential.counts.targets);
+  CHECK(parallel.counts.targets_never_in_range == sequential.counts.targets_never_in_range);
+  CHECK(parallel.counts.short_runs == sequential.counts.short_runs);
 }
