@@ -531,7 +531,7 @@ struct ObservationCollector::Impl {
     if (const auto s = fields.integer("second"); s && *s >= 0 && *s <= 59)
       p.t = place_ais_second(*time, options.clock_lead_s, static_cast<int>(*s));
     p.mmsi = mmsi;
-    p.type = type;
+    p.type = static_cast<std::int16_t>(type);
     p.own_ship = vdo;
     p.lat_deg = *lat;
     p.lon_deg = *lon;

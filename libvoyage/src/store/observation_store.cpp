@@ -492,7 +492,8 @@ va::Observations select_observations(const Connection& c, const FileRow& f) {
   o.ais = select_all<va::AisPosition>(
       c, "SELECT t_utc_s, mmsi, message_type, own_ship, lat_deg, lon_deg, sog_mps, cog_rad, heading_rad, line "
          "FROM ais_positions WHERE file_id = ? ORDER BY seq", id, [](Stmt& s) {
-        return va::AisPosition{.t = s.real(0), .mmsi = s.mmsi(1), .type = s.small_int(2), .own_ship = s.integer(3) != 0,
+        return va::AisPosition{.t = s.real(0), .mmsi = s.mmsi(1),
+                               .type = static_cast<std::int16_t>(s.small_int(2)), .own_ship = s.integer(3) != 0,
                                .lat_deg = s.real(4), .lon_deg = s.real(5), .sog_mps = s.real(6), .cog_rad = s.real(7),
                                .heading_rad = s.real(8), .line = s.unsigned_int(9)};
       });

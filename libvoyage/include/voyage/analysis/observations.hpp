@@ -68,10 +68,12 @@ struct SpeedObs {
   double stw_mps = 0.0;  // speed through the water (VHW, VBW longitudinal)
 };
 
+// 64 bytes (a day's log holds 4 million until the tracks are built): mmsi, type and own_ship
+// share one 8-byte slot.
 struct AisPosition {
   UtcSeconds t = 0.0;
   std::uint32_t mmsi = 0;
-  int type = 0;              // 1, 2, 3, 18, 19, 27
+  std::int16_t type = 0;     // 1, 2, 3, 18, 19, 27
   bool own_ship = false;     // VDO: the own ship's transponder
   double lat_deg = 0.0, lon_deg = 0.0;
   double sog_mps = kNaN;     // NaN when not available
@@ -79,6 +81,7 @@ struct AisPosition {
   double heading_rad = kNaN; // true heading; NaN when not available (511)
   std::uint64_t line = 0;
 };
+static_assert(sizeof(AisPosition) == 64);
 
 struct AisStatic {
   std::uint32_t mmsi = 0;
