@@ -142,10 +142,8 @@ EncounterRunResult run_on(const Plant& plant, const guidance::Ship& ship, const 
       out.at_min = cur;
     } else {
       const Vec2 d0 = target_of(prev) - own_of(prev);
-      const Vec2 dd = d1 - d0;
-      const double dd2 = squared_norm(dd);
-      const double f = dd2 > 0.0 ? std::clamp(-dot(d0, dd) / dd2, 0.0, 1.0) : 1.0;
-      const double dist = norm(d0 + f * dd);
+      const double f = detail::closest_fraction(d0, d1, 1.0);
+      const double dist = norm(d0 + f * (d1 - d0));
       if (dist < out.min_distance_m) {
         out.min_distance_m = dist;
         out.at_min = lerp(prev, cur, f);

@@ -132,11 +132,9 @@ std::optional<double> conflicts_on_path(const std::vector<Vec2>& path, const Shi
     const double t0 = static_cast<double>(k) * kWayBackStep_s;
     if (t0 >= horizon_s) break;
     const Vec2 d1 = q + (t0 + kWayBackStep_s) * w - path[k + 1];
-    const Vec2 dd = d1 - d0;
-    const double dd2 = squared_norm(dd);
-    const double f = dd2 > 0.0 ? std::clamp(-dot(d0, dd) / dd2, 0.0, 1.0) : 0.0;
+    const double f = detail::closest_fraction(d0, d1, 0.0);  // still: not closing
     const double t = t0 + f * kWayBackStep_s;
-    if (f > 0.0 && t <= horizon_s && norm(d0 + f * dd) < limit_m) return t;
+    if (f > 0.0 && t <= horizon_s && norm(d0 + f * (d1 - d0)) < limit_m) return t;
     d0 = d1;
   }
   return std::nullopt;
@@ -435,10 +433,8 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         // The relative position moves almost straight over a step: its closest approach refines
         // the per-step minimum.
         const Vec2 d0 = tgt_prev[i] - p_prev;
-        const Vec2 dd = d1 - d0;
-        const double dd2 = squared_norm(dd);
-        const double f = dd2 > 0.0 ? std::clamp(-dot(d0, dd) / dd2, 0.0, 1.0) : 1.0;
-        const double dist = norm(d0 + f * dd);
+        const double f = detail::closest_fraction(d0, d1, 1.0);
+        const double dist = norm(d0 + f * (d1 - d0));
         if (dist < tr.min_distance_m) {
           tr.min_distance_m = dist;
           tr.t_min_s = t - dt + f * dt;

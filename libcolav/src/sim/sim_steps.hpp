@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <exception>
@@ -14,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "colav/vec2.hpp"
 #include "guidance/current.hpp"
 #include "guidance/nomoto_plant.hpp"
 
@@ -29,6 +31,15 @@ std::optional<State> finite_rk4_step(const Plant& plant, const State& s, double 
   for (double v : next)
     if (!std::isfinite(v)) return std::nullopt;
   return next;
+}
+
+// Where along a straight stretch of relative motion, from d0 to d1, the range is least: the
+// fraction in [0, 1] of the stretch (`if_still` when the relative position does not move). The
+// distances of a run are refined with it inside each step, and a predicted path is tested with it.
+inline double closest_fraction(Vec2 d0, Vec2 d1, double if_still) {
+  const Vec2 dd = d1 - d0;
+  const double dd2 = squared_norm(dd);
+  return dd2 > 0.0 ? std::clamp(-dot(d0, dd) / dd2, 0.0, 1.0) : if_still;
 }
 
 // What run_cases gives back: one result per index, in index order, and the team's size.
