@@ -1,7 +1,5 @@
 #include "voyage/analysis/analysis_outputs.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -15,6 +13,7 @@
 #include "colav/replay_html.hpp"
 #include "voyage/json_lines_writer.hpp"
 #include "output_text.hpp"
+#include "parallel_for.hpp"
 
 namespace voyage::analysis {
 namespace {
@@ -139,22 +138,19 @@ std::string tracks_geojson(const Tracks& t, int threads) {
       }
     };
     std::vector<std::string> parts(1 + t.targets.size());
-    const auto n = static_cast<long long>(parts.size());
-    const int team = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(team) if (n > 1)
-    for (long long k = 0; k < n; ++k) {
-      const auto i = static_cast<std::size_t>(k);
+    detail::parallel_for(parts.size(), threads, [&](std::size_t i) {
       add(parts[i], i == 0 ? t.own : t.targets[i - 1]);  // to_geodetic and the writers are pure
-    }
+    });
     std::size_t size = o.size();
     for (const std::string& p : parts) size += p.size();
     o.reserve(size + 8);
-    const std::size_t first = o.size();
+    bool first = true;
     for (std::string& p : parts) {
-      o += p;
+      if (p.empty()) continue;
+      o.append(p, first ? 1 : 0, std::string::npos);  // the first feature without its comma
+      first = false;
       std::string().swap(p);
     }
-    if (o.size() > first) o.erase(first, 1);  // the first feature's comma
   }
   o += "\n]}\n";
   return o;

@@ -5,16 +5,15 @@
 #include <GeographicLib/LocalCartesian.hpp>
 #include <GeographicLib/Math.hpp>
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <map>
 #include <numbers>
 #include <set>
 #include <stdexcept>
 #include <utility>
+
+#include "parallel_for.hpp"
 
 namespace voyage::analysis {
 
@@ -499,41 +498,30 @@ void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint
     std::vector<std::string> notes;
   };
   std::vector<Slot> slots(by_mmsi.size());
-  std::vector<std::exception_ptr> errors(by_mmsi.size());
-  const auto n = static_cast<long long>(by_mmsi.size());
-  const int team = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(team) if (n > 1)
-  for (long long k = 0; k < n; ++k) {
-    const auto idx = static_cast<std::size_t>(k);
-    try {
-      auto& [mmsi, indices] = by_mmsi[idx];
-      Slot& slot = slots[idx];
-      std::vector<RawPoint> points;
-      points.reserve(indices.size());
-      for (const std::size_t i : indices) points.push_back(raw_from(obs.ais[i]));
-      std::vector<std::size_t>().swap(indices);
-      Built b = build(std::move(points), *out.frame, options.max_gap_s, options);
-      if (b.track.segments.empty()) {
-        slot.notes.push_back("target MMSI " + std::to_string(mmsi) + " dropped, no sample on the clock: " + counts_text(b));
-        continue;
-      }
-      // Many reports that cannot be reached at sea speed: two transmitters on one MMSI, or a bad GPS.
-      if (b.track.counts.outliers >= 5 && 10 * b.track.counts.outliers >= b.track.counts.raw)
-        slot.notes.push_back("target MMSI " + std::to_string(mmsi) + ": " + std::to_string(b.track.counts.outliers) +
-                             " of " + std::to_string(b.track.counts.raw) +
-                             " reports dropped as outliers (positions out of reach at sea speed): two ships on one "
-                             "MMSI, or bad positions; the track keeps the consistent part");
-      b.track.mmsi = mmsi;
-      b.track.source = obs.vdo_mmsi && mmsi == *obs.vdo_mmsi ? "AIS VDO (the logging ship)" : "AIS VDM";
-      b.track.statics = statics_of(obs, mmsi);
-      if (on_target) on_target(out.own, b.track);
-      slot.track = std::move(b.track);
-    } catch (...) {
-      errors[idx] = std::current_exception();  // an exception must not leave an OpenMP region
+  detail::parallel_for(by_mmsi.size(), threads, [&](std::size_t idx) {
+    auto& [mmsi, indices] = by_mmsi[idx];
+    Slot& slot = slots[idx];
+    std::vector<RawPoint> points;
+    points.reserve(indices.size());
+    for (const std::size_t i : indices) points.push_back(raw_from(obs.ais[i]));
+    std::vector<std::size_t>().swap(indices);
+    Built b = build(std::move(points), *out.frame, options.max_gap_s, options);
+    if (b.track.segments.empty()) {
+      slot.notes.push_back("target MMSI " + std::to_string(mmsi) + " dropped, no sample on the clock: " + counts_text(b));
+      return;
     }
-  }
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);  // the first target's, whatever the threads
+    // Many reports that cannot be reached at sea speed: two transmitters on one MMSI, or a bad GPS.
+    if (b.track.counts.outliers >= 5 && 10 * b.track.counts.outliers >= b.track.counts.raw)
+      slot.notes.push_back("target MMSI " + std::to_string(mmsi) + ": " + std::to_string(b.track.counts.outliers) +
+                           " of " + std::to_string(b.track.counts.raw) +
+                           " reports dropped as outliers (positions out of reach at sea speed): two ships on one "
+                           "MMSI, or bad positions; the track keeps the consistent part");
+    b.track.mmsi = mmsi;
+    b.track.source = obs.vdo_mmsi && mmsi == *obs.vdo_mmsi ? "AIS VDO (the logging ship)" : "AIS VDM";
+    b.track.statics = statics_of(obs, mmsi);
+    if (on_target) on_target(out.own, b.track);
+    slot.track = std::move(b.track);
+  });
   for (Slot& slot : slots) {
     for (std::string& note : slot.notes) out.notes.push_back(std::move(note));
     if (slot.track) out.targets.push_back(std::move(*slot.track));
