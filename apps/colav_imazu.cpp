@@ -409,17 +409,15 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
       continue;
     }
     if (k == "resume") {
-      const std::string r = v.IsScalar() ? v.as<std::string>() : std::string();
-      if (r == "clear-return") o.resume = colav::sim::ImazuResume::clear_return;
-      else if (r == "past-cpa") o.resume = colav::sim::ImazuResume::past_cpa;
-      else throw ConfigError(key, yaml_shown(v), "must be clear-return or past-cpa", src);
+      using colav::sim::ImazuResume;
+      o.resume = yaml_choice<ImazuResume>(
+          v, key, {{"clear-return", ImazuResume::clear_return}, {"past-cpa", ImazuResume::past_cpa}}, src);
       continue;
     }
     if (k == "way_back") {
-      const std::string w = v.IsScalar() ? v.as<std::string>() : std::string();
-      if (w == "los-path") o.way_back = colav::sim::ImazuWayBack::los_path;
-      else if (w == "los-course") o.way_back = colav::sim::ImazuWayBack::los_course;
-      else throw ConfigError(key, yaml_shown(v), "must be los-path or los-course", src);
+      using colav::sim::ImazuWayBack;
+      o.way_back = yaml_choice<ImazuWayBack>(
+          v, key, {{"los-path", ImazuWayBack::los_path}, {"los-course", ImazuWayBack::los_course}}, src);
       continue;
     }
 

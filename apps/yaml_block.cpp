@@ -104,4 +104,15 @@ void require_known_key(const std::set<std::string>& allowed, const std::string& 
   throw ConfigError(key, yaml_shown(value), "unknown key; allowed: " + list, src);
 }
 
+std::size_t yaml_choice(const YAML::Node& n, const std::string& key, const std::vector<std::string>& names,
+                        const std::string& source) {
+  const std::string v = n.IsScalar() ? n.as<std::string>() : std::string();
+  std::string allowed;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == v) return i;
+    allowed += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  }
+  throw ConfigError(key, yaml_shown(n), "must be " + allowed, source);
+}
+
 }  // namespace guidance::apps

@@ -5,7 +5,9 @@
 
 #include <optional>
 #include <set>
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace YAML {
@@ -27,6 +29,18 @@ std::vector<double> yaml_values(const YAML::Node& n, const std::string& key, con
 // when the file or the block is empty (nothing to apply). InputError when the text is not YAML,
 // ConfigError for any other top-level key or a block that is not a mapping.
 std::optional<YAML::Node> yaml_config_block(const std::string& yaml_text, const std::string& block, const std::string& source);
+// A YAML scalar that must be one of `names`: its index there; ConfigError naming `key` and the
+// names ("must be a, b or c") otherwise.
+std::size_t yaml_choice(const YAML::Node& n, const std::string& key, const std::vector<std::string>& names,
+                        const std::string& source);
+// The same, mapped to the value paired with the name.
+template <class E>
+E yaml_choice(const YAML::Node& n, const std::string& key, const std::vector<std::pair<std::string, E>>& options,
+              const std::string& source) {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : options) names.push_back(name);
+  return options[yaml_choice(n, key, names, source)].second;
+}
 // ConfigError naming `key` (the block's name and `k`) and listing `allowed` unless k is in it.
 void require_known_key(const std::set<std::string>& allowed, const std::string& k, const std::string& key,
                        const YAML::Node& value, const std::string& source);
