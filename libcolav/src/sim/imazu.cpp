@@ -298,21 +298,31 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
       t_plan = t;
       return pl;
     };
+    // The way back (imazu.hpp): off the route the path LOS guidance takes, predicted once per
+    // kWayBackCheck_s; on it, the LOS course's straight line. way_ready() says whether it can be
+    // tested this step (predicting it when needed); way_conflict() is the time of a conflicting
+    // pass with a target within the horizon.
+    const bool on_path = use_path(pe);
+    const auto way_ready = [&] {
+      if (!on_path) return true;
+      if (k % check_every != 0) return false;
+      predict_way_back(way, p, L, lp.lookahead_m, speed, drift, o.tcpa_trigger_s);
+      return true;
+    };
+    const auto way_conflict = [&](const ShipState& target, double horizon) -> std::optional<double> {
+      if (on_path) return conflicts_on_path(way, target, d, horizon);
+      const ApproachAhead a = approach_on(p, course_los, speed, target);
+      if (conflicts(a, d, horizon)) return a.t_s;
+      return std::nullopt;
+    };
     if (!avoiding) {
       // Trigger on the course LOS steers (on the route: the route course), role-gated.
       std::optional<std::size_t> first;
       double first_tcpa = std::numeric_limits<double>::infinity();
-      const bool on_path = use_path(pe);
-      const bool decide = !on_path || k % check_every == 0;
-      if (on_path && decide) predict_way_back(way, p, L, lp.lookahead_m, speed, drift, o.tcpa_trigger_s);
+      const bool decide = way_ready();
       for (std::size_t i = 0; decide && i < nt; ++i) {
         const double horizon = out.targets[i].role == OwnRole::stand_on ? o.stand_on_trigger_s : o.tcpa_trigger_s;
-        std::optional<double> tc;
-        if (on_path) {
-          tc = conflicts_on_path(way, now[i], d, horizon);
-        } else if (const ApproachAhead a = approach_on(p, course_los, speed, now[i]); conflicts(a, d, horizon)) {
-          tc = a.t_s;
-        }
+        const std::optional<double> tc = way_conflict(now[i], horizon);
         if (tc && *tc < first_tcpa) {
           first = i;
           first_tcpa = *tc;
@@ -346,15 +356,10 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
       }
       // Resume: the way back passes everybody at >= D (and, with resume = past_cpa, the targets
       // that caused a plan are past their CPA on the commanded course).
-      bool done = t - t_plan >= o.min_hold_s;
-      const bool on_path = done && use_path(pe);
-      const bool tested = done && (!on_path || k % check_every == 0);
-      done = tested;
-      if (on_path && tested) predict_way_back(way, p, L, lp.lookahead_m, speed, drift, o.tcpa_trigger_s);
+      const bool tested = t - t_plan >= o.min_hold_s && way_ready();
+      bool done = tested;
       for (std::size_t i = 0; done && i < nt; ++i)
-        if (on_path ? conflicts_on_path(way, now[i], d, o.tcpa_trigger_s).has_value()
-                    : conflicts(approach_on(p, course_los, speed, now[i]), d, o.tcpa_trigger_s))
-          done = false;
+        if (way_conflict(now[i], o.tcpa_trigger_s)) done = false;
       for (std::size_t i = 0; done && o.resume == ImazuResume::past_cpa && i < nt; ++i)
         if (out.targets[i].caused_avoidance && approach_on(p, course_cmd, speed, now[i]).t_s > 0.0) done = false;
       if (tested && !done && o.return_step_rad > 0.0 && t - t_return >= o.min_hold_s) {
