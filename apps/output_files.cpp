@@ -222,6 +222,12 @@ void OutputSet::add(const std::string& path, std::string content) {
   files_.push_back(std::move(f));
 }
 
+void OutputSet::add_streamed(const std::string& path, const std::function<void(OutputFile&)>& write) {
+  auto f = std::make_unique<OutputFile>(path);
+  write(*f);
+  files_.push_back(std::move(f));
+}
+
 void OutputSet::commit() {
   // Streams and standard output first (already written through), then the renames.
   for (auto& f : files_)
@@ -269,12 +275,13 @@ void check_out_dir(const std::string& out_dir) {
 }
 
 void commit_outputs(const std::string& out_dir, std::vector<std::pair<std::string, std::string>> files,
-                    bool with_replay_dir) {
+                    bool with_replay_dir, const std::vector<StreamedOutput>& streamed) {
   namespace fs = std::filesystem;
   make_output_directory(out_dir);
   if (with_replay_dir) make_output_directory((fs::path(out_dir) / "replay").string());
   OutputSet out;
-  for (auto& [name, text] : files) out.add((fs::path(out_dir) / name).string(), std::move(text));
+  for (auto& [name, text] : files) out.add((fs::path(out_dir) / name).string(), std::move(text));  // freed once staged
+  for (const auto& [name, write] : streamed) out.add_streamed((fs::path(out_dir) / name).string(), write);
   out.commit();
 }
 

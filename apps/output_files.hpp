@@ -12,6 +12,7 @@
 // system's reason (the programs exit with 4).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -80,6 +81,8 @@ class OutputFile {
 class OutputSet {
  public:
   void add(const std::string& path, std::string content);  // stages now; throws OutputError
+  // Stages a file written in pieces: write(file) is called now, once (file.write throws OutputError).
+  void add_streamed(const std::string& path, const std::function<void(OutputFile&)>& write);
   void commit();
 
  private:
@@ -93,8 +96,10 @@ void write_file_atomically(const std::string& path, std::string_view content);
 void check_out_dir(const std::string& out_dir);
 // Creates out_dir (and out_dir/replay when `with_replay_dir`) and writes every (name relative to
 // out_dir, content) into it, all staged first and then all renamed: whole or absent.
+// `streamed` are files too large to hold whole: (name, a function that writes it in pieces).
+using StreamedOutput = std::pair<std::string, std::function<void(OutputFile&)>>;
 void commit_outputs(const std::string& out_dir, std::vector<std::pair<std::string, std::string>> files,
-                    bool with_replay_dir);
+                    bool with_replay_dir, const std::vector<StreamedOutput>& streamed = {});
 
 // Standard output, checked: throws OutputError("standard output: reason") when a write fails.
 void write_stdout(std::string_view text);

@@ -88,10 +88,18 @@ CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
                                         "(the outputs are the same for any number)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
+  a->add_option("--ais-memory-mb", f.ais_memory_mb,
+                "AIS position reports held in memory while the logs are read; the rest wait in temporary files\n"
+                "under $TMPDIR (else /tmp), read back a 64th at a time, so memory does not grow with the log [MB];\n"
+                "0 = all in memory")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   return a;
 }
 
-int run_analyse(const AnalyseFlags& f) {
+namespace {
+
+int analyse(const AnalyseFlags& f) {
   va::TrackOptions to;
   va::EncounterOptions eo;
   if (!f.config.empty()) apply_config(f.config, to, eo);
@@ -102,7 +110,9 @@ int run_analyse(const AnalyseFlags& f) {
   check_out_dir(f.out_dir);
   if (!f.no_plots) require_gnuplot("voyage analyse's PNGs (use --no-plots to skip them)");
 
-  va::ObservationCollector collector;
+  va::ObservationOptions oo;
+  oo.ais_memory_mb = f.ais_memory_mb;
+  va::ObservationCollector collector(oo);
   // An AIS position report takes a line of 40 bytes or more: the files' size bounds the reports.
   std::uintmax_t bytes = 0;
   for (const std::string& l : f.logs) {
@@ -118,9 +128,15 @@ int run_analyse(const AnalyseFlags& f) {
   }
   va::Observations obs = f.sqlite.empty() ? collector.take() : load_store(f.sqlite);
   // Encounters are found target by target as the tracks are built, and a target without one is
-  // thinned to its map outline at once (what tracks.geojson draws of it): memory then holds the
-  // full 1 s track only of the own ship and of the targets met.
+  // thinned at once to what tracks.geojson draws of it, written as GeoJSON into a temporary file:
+  // memory then holds the full 1 s track only of the own ship and of the targets met.
   std::optional<va::EncounterFinder> finder;
+  va::TrackFeatureSpool map_spool;
+  const auto set_aside = [&](const va::LocalFrame& frame, va::Track& target) {
+    va::thin_track(target);
+    map_spool.put(target.mmsi, va::track_features_geojson(frame, target));
+    std::vector<va::TrackOutline>().swap(target.outline);
+  };
   const auto config_error = [&](const std::invalid_argument& e) {
     return ConfigError("analysis", "", e.what(), f.config.empty() ? "defaults" : f.config);
   };
@@ -130,10 +146,10 @@ int run_analyse(const AnalyseFlags& f) {
       std::once_flag made;
       return va::build_tracks(
           obs, f.own_mmsi, to,
-          [&](const va::Track& own, va::Track& target) {
-            if (own.segments.empty()) return va::thin_track(target);  // no encounter is possible
+          [&](const va::LocalFrame& frame, const va::Track& own, va::Track& target) {
+            if (own.segments.empty()) return set_aside(frame, target);  // no encounter is possible
             std::call_once(made, [&] { finder.emplace(own, eo, to.step_s); });
-            if (finder->add(target) == 0) va::thin_track(target);
+            if (finder->add(target) == 0) set_aside(frame, target);
           },
           f.threads);
     } catch (const std::invalid_argument& e) {
@@ -206,9 +222,12 @@ int run_analyse(const AnalyseFlags& f) {
   files.emplace_back("own_ship.csv", va::own_ship_csv(tracks, obs, to.own_max_gap_s));
   const std::string steering = va::own_steering_csv(tracks, obs, to.own_max_gap_s);
   if (!steering.empty()) files.emplace_back("own_steering.csv", steering);  // fit-nomoto's input
-  files.emplace_back("tracks.geojson", va::tracks_geojson(tracks, f.threads));
   files.emplace_back("encounters.geojson", va::encounters_geojson(tracks, enc));
-  commit_outputs(f.out_dir, std::move(files), replays);
+  // tracks.geojson is as long as the voyage (109 MB for a day of 500 targets): written in pieces.
+  const std::vector<StreamedOutput> streamed{{"tracks.geojson", [&](OutputFile& file) {
+    va::write_tracks_geojson(tracks, &map_spool, [&](std::string_view piece) { file.write(piece); }, f.threads);
+  }}};
+  commit_outputs(f.out_dir, std::move(files), replays, streamed);
 
   for (const std::string& w : warnings) std::cerr << "voyage: warning: " << w << "\n";
   if (!f.quiet) {
@@ -218,6 +237,16 @@ int run_analyse(const AnalyseFlags& f) {
               << enc.encounters.size() << " encounters (" << avoided << " with an avoidance turn); wrote " << f.out_dir << "\n";
   }
   return 0;
+}
+
+}  // namespace
+
+int run_analyse(const AnalyseFlags& f) {
+  try {
+    return analyse(f);
+  } catch (const va::SpillError& e) {
+    throw OutputError(e.what());  // a temporary file is an output the run could not write (exit 4)
+  }
 }
 
 }  // namespace guidance::apps

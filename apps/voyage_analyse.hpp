@@ -22,6 +22,7 @@ struct AnalyseFlags {
   bool no_replay = false;                 // no HTML replay pages (replay/encounter-N.html)
   bool quiet = false;                     // no summary on stderr
   int threads = 0;                        // threads for the targets (0 = every hardware thread)
+  double ais_memory_mb = 64.0;            // AIS reports held in memory; the rest go to temporary files [MB]
 };
 
 // Registers `analyse` on app; returns the subcommand (test `*sub` after parsing).

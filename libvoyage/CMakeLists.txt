@@ -29,6 +29,9 @@ find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 add_library(guidance_voyage_analysis STATIC
+  src/analysis/ais_spill.cpp
+  src/analysis/temp_file.cpp
+  src/analysis/track_feature_spool.cpp
   src/analysis/observations.cpp
   src/analysis/tracks.cpp
   src/analysis/encounters.cpp

@@ -131,6 +131,23 @@ run 0 analyse many.nmea --own-length-m 161 --config wide.yaml --out t2 --threads
 check "threads: several encounters to order" python3 -c "import csv; assert len(list(csv.DictReader(open('t1/encounters.csv')))) >= 3"
 check "threads: 1 and 2 threads write the same files, byte for byte" diff -r t1 t2
 
+# Memory: with --ais-memory-mb tiny, the AIS reports go to temporary files as they are read (31 at a
+# time held) and the targets are built a bucket at a time; the unmet targets' map text waits in a
+# temporary file too. Every output is the same bytes as with everything in memory, and nothing is
+# left in the temporary directory.
+mkdir -p spill-tmp
+TMPDIR="$PWD/spill-tmp" run 0 analyse many.nmea --own-length-m 161 --config wide.yaml --out t3 --threads 2 --no-plots \
+  --quiet --ais-memory-mb 0.002
+run 0 analyse many.nmea --own-length-m 161 --config wide.yaml --out t4 --threads 2 --no-plots --quiet --ais-memory-mb 0
+check "memory: spilled reports give the same files as in memory, byte for byte" diff -r t1 t3
+check "memory: --ais-memory-mb 0 (all in memory) gives the same files" diff -r t1 t4
+check "memory: the temporary files are gone" [ -z "$(ls -A spill-tmp)" ]
+TMPDIR="$PWD/no-such-dir" run 4 analyse many.nmea --own-length-m 161 --config wide.yaml --out t5 --no-plots --quiet \
+  --ais-memory-mb 0.002
+check "memory: a temporary directory that cannot be written: exit 4 naming it" grep -q "no-such-dir.*No such file" err.txt
+check "memory: ... and no output directory" [ ! -e t5 ]
+run 105 analyse many.nmea --out t6 --ais-memory-mb -1
+
 # Faults: every corrupted line is rejected by the decoder, nothing else is; the seed fixes the log.
 run 0 synth --own-csv run.csv --target 219000001,9000,150,180,6,120 --corrupt 0.01 --seed 7 --out bad.nmea
 corrupted=$(sed -n 's/.* \([0-9]*\) corrupted.*/\1/p' err.txt)

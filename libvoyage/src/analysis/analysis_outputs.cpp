@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <set>
@@ -103,56 +104,71 @@ std::string encounter_series_csv(const EncounterResult& r) {
 // A JSON string (names are from AIS: six-bit text, but escape anyway).
 std::string json_string(const std::string& v) { return nlohmann::json(v).dump(); }
 
-std::string tracks_geojson(const Tracks& t, int threads) {
+std::string track_features_geojson(const LocalFrame& frame, const Track& tr) {
   // Written by hand, not through a JSON tree: a day of 500 targets is millions of vertices.
-  std::string o = "{\"type\": \"FeatureCollection\", \"features\": [";
+  // The own track at every tick; a target's at most one vertex per 10 s (and its last): a chart
+  // needs no more, and the file stays in proportion to the voyage, not to the clock. A thinned
+  // target (thin_track) already holds these vertices as its outline.
+  std::string part;
+  auto line = [&](const TrackOutline& s) {
+    if (s.samples < 2) return;  // a LineString needs two positions
+    part += ",\n{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": [";
+    for (std::size_t k = 0; k < s.vertices.size(); ++k) {
+      const TrackVertex& x = s.vertices[k];
+      const LocalFrame::LatLon g = frame.to_geodetic(x.north_m, x.east_m);
+      // Seven decimals (1 cm), trailing zeros dropped, NaN as a string: the decoder's JSON
+      // number writer (an integer path; exact fixed-precision to_chars cost ~500 instructions).
+      part += k ? ", [" : "[";
+      voyage::append_json_number(part, g.lon_deg, 7);
+      part += ", ";
+      voyage::append_json_number(part, g.lat_deg, 7);
+      part += ']';
+    }
+    part += "]}, \"properties\": {\"mmsi\": " + std::to_string(tr.mmsi) + ", \"own\": " + (tr.own ? "true" : "false") +
+            ", \"name\": " + json_string(name_of(tr)) + ", \"source\": " + json_string(tr.source) +
+            ", \"start_utc\": \"" + iso_utc(s.vertices.front().t) + "\", \"end_utc\": \"" + iso_utc(s.vertices.back().t) +
+            "\", \"samples\": " + std::to_string(s.samples) + "}}";
+  };
+  if (!tr.outline.empty()) {
+    for (const TrackOutline& s : tr.outline) line(s);
+  } else {
+    for (const TrackSegment& seg : tr.segments) line(outline_of(seg, tr.own ? 1 : 10));
+  }
+  return part;
+}
+
+void write_tracks_geojson(const Tracks& t, const TrackFeatureSpool* spool,
+                          const std::function<void(std::string_view)>& sink, int threads) {
+  sink("{\"type\": \"FeatureCollection\", \"features\": [");
   if (t.frame) {
-    // Every feature is written as ",\n{...}" into its track's part; the first comma goes below.
-    auto add = [&](std::string& part, const Track& tr) {
-      // The own track at every tick; a target's at most one vertex per 10 s (and its last): a
-      // chart needs no more, and the file stays in proportion to the voyage, not to the clock.
-      // A thinned target (thin_track) already holds these vertices as its outline.
-      auto line = [&](const TrackOutline& s) {
-        if (s.samples < 2) return;  // a LineString needs two positions
-        part += ",\n{\"type\": \"Feature\", \"geometry\": {\"type\": \"LineString\", \"coordinates\": [";
-        for (std::size_t k = 0; k < s.vertices.size(); ++k) {
-          const TrackVertex& x = s.vertices[k];
-          const LocalFrame::LatLon g = t.frame->to_geodetic(x.north_m, x.east_m);
-          // Seven decimals (1 cm), trailing zeros dropped, NaN as a string: the decoder's JSON
-          // number writer (an integer path; exact fixed-precision to_chars cost ~500 instructions).
-          part += k ? ", [" : "[";
-          voyage::append_json_number(part, g.lon_deg, 7);
-          part += ", ";
-          voyage::append_json_number(part, g.lat_deg, 7);
-          part += ']';
-        }
-        part += "]}, \"properties\": {\"mmsi\": " + std::to_string(tr.mmsi) + ", \"own\": " + (tr.own ? "true" : "false") +
-                ", \"name\": " + json_string(name_of(tr)) + ", \"source\": " + json_string(tr.source) +
-                ", \"start_utc\": \"" + iso_utc(s.vertices.front().t) + "\", \"end_utc\": \"" +
-                iso_utc(s.vertices.back().t) + "\", \"samples\": " + std::to_string(s.samples) + "}}";
-      };
-      if (!tr.outline.empty()) {
-        for (const TrackOutline& s : tr.outline) line(s);
-      } else {
-        for (const TrackSegment& seg : tr.segments) line(outline_of(seg, tr.own ? 1 : 10));
-      }
-    };
-    std::vector<std::string> parts(1 + t.targets.size());
-    detail::parallel_for(parts.size(), threads, [&](std::size_t i) {
-      add(parts[i], i == 0 ? t.own : t.targets[i - 1]);  // to_geodetic and the writers are pure
-    });
-    std::size_t size = o.size();
-    for (const std::string& p : parts) size += p.size();
-    o.reserve(size + 8);
+    // Every feature is written as ",\n{...}"; the first one's comma is dropped. Tracks go in
+    // blocks: each block's text is made on the threads (to_geodetic and the writers are pure),
+    // then written in order, so memory holds one block's text, not the file's.
+    const std::size_t n = 1 + t.targets.size();
+    constexpr std::size_t kBlock = 64;
+    std::vector<std::string> parts;
     bool first = true;
-    for (std::string& p : parts) {
-      if (p.empty()) continue;
-      o.append(p, first ? 1 : 0, std::string::npos);  // the first feature without its comma
-      first = false;
-      std::string().swap(p);
+    for (std::size_t from = 0; from < n; from += kBlock) {
+      const std::size_t count = std::min(kBlock, n - from);
+      parts.assign(count, std::string());
+      detail::parallel_for(count, threads, [&](std::size_t k) {
+        const std::size_t i = from + k;
+        const Track& tr = i == 0 ? t.own : t.targets[i - 1];
+        parts[k] = !tr.own && spool && spool->has(tr.mmsi) ? spool->get(tr.mmsi) : track_features_geojson(*t.frame, tr);
+      });
+      for (const std::string& p : parts) {
+        if (p.empty()) continue;
+        sink(std::string_view(p).substr(first ? 1 : 0));
+        first = false;
+      }
     }
   }
-  o += "\n]}\n";
+  sink("\n]}\n");
+}
+
+std::string tracks_geojson(const Tracks& t, int threads) {
+  std::string o;
+  write_tracks_geojson(t, nullptr, [&](std::string_view piece) { o += piece; }, threads);
   return o;
 }
 

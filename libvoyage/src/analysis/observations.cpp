@@ -11,10 +11,12 @@
 
 #include "../civil_days.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <string_view>
 #include <utility>
@@ -257,6 +259,13 @@ double dimension_sum(std::optional<double> a, std::optional<double> b) {
 // ---------------------------------------------------------------------------------------------
 // Public time helpers
 
+std::vector<AisPosition> ais_bucket(const Observations& obs, std::size_t bucket) {
+  std::vector<AisPosition> out = obs.ais_spill.read(bucket);
+  for (const AisPosition& a : obs.ais)
+    if (AisSpill::bucket_of(a.mmsi) == bucket) out.push_back(a);
+  return out;
+}
+
 // Years 0000-9999 only (what the four-digit form can say); empty for anything else or NaN.
 std::string iso_utc(UtcSeconds t) {
   constexpr double kYear0 = -62167219200.0, kYear10000 = 253402300800.0;
@@ -304,11 +313,18 @@ std::optional<UtcSeconds> parse_iso_utc(std::string_view text) {
 // The collector
 
 struct ObservationCollector::Impl {
-  explicit Impl(ObservationOptions o) : options(o), clock(o.max_backward_s) {}
+  explicit Impl(ObservationOptions o) : options(o), clock(o.max_backward_s), spill_at(spill_count(o)) {}
+
+  // Reports held in memory before they are spilled (ais_memory_mb; never when 0).
+  static std::size_t spill_count(const ObservationOptions& o) {
+    if (!(o.ais_memory_mb > 0.0)) return std::numeric_limits<std::size_t>::max();
+    return std::max<std::size_t>(1, static_cast<std::size_t>(o.ais_memory_mb * 1e6 / sizeof(AisPosition)));
+  }
 
   ObservationOptions options;
   Observations out;
   StreamClock clock;
+  std::size_t spill_at;
 
   // The record being read (copied from the header: its views are not kept by the decoder).
   bool open = false;
@@ -540,6 +556,7 @@ struct ObservationCollector::Impl {
     p.heading_rad = direction_rad(fields.number("heading"));
     p.line = line;
     out.ais.push_back(p);
+    if (out.ais.size() >= spill_at) out.ais_spill.spill(out.ais);
     return Outcome::used;
   }
 
@@ -567,11 +584,11 @@ ObservationCollector::~ObservationCollector() = default;
 // A record left open by the previous file cannot be finished by the next one.
 void ObservationCollector::begin_file() { impl_->open = false; }
 
-void ObservationCollector::reserve_ais(std::size_t n) { impl_->out.ais.reserve(n); }
+void ObservationCollector::reserve_ais(std::size_t n) { impl_->out.ais.reserve(std::min(n, impl_->spill_at)); }
 
 Observations ObservationCollector::take() {
   Observations out = std::move(impl_->out);
-  out.counts.ais_positions = out.ais.size();
+  out.counts.ais_positions = out.ais.size() + out.ais_spill.size();
   impl_ = std::make_unique<Impl>(impl_->options);
   return out;
 }

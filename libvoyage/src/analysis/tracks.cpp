@@ -361,7 +361,7 @@ OwnSource choose_own(const Observations& obs, std::optional<std::uint32_t> own_m
     own.mmsi = own_mmsi;
     own.source = "AIS VDM";
     own.max_gap_s = options.max_gap_s;  // AIS reporting intervals, not a GPS's
-    for (const AisPosition& a : obs.ais)
+    for (const AisPosition& a : ais_bucket(obs, AisSpill::bucket_of(*own_mmsi)))
       if (a.mmsi == *own_mmsi) own.points.push_back(raw_from(a));
     notes.push_back("own ship: MMSI " + std::to_string(*own_mmsi) + " as asked, from its AIS reports (" +
                     std::to_string(own.points.size()) + ")" +
@@ -375,15 +375,16 @@ OwnSource choose_own(const Observations& obs, std::optional<std::uint32_t> own_m
     own.gps = true;
     for (const OwnFix& f : obs.fixes) own.points.push_back(raw_from(f));
     std::size_t vdo = 0;
-    for (const AisPosition& a : obs.ais) vdo += a.own_ship ? 1 : 0;
+    for_each_ais(obs, [&](const AisPosition& a) { vdo += a.own_ship ? 1 : 0; });
     notes.push_back("own ship (" + mmsi_text(own.mmsi) + "): " + own.source + ", " + std::to_string(own.points.size()) +
                     " fixes" + (vdo ? "; its " + std::to_string(vdo) + " VDO reports are not used" : ""));
     return own;
   }
   own.source = "AIS VDO";
   own.max_gap_s = options.max_gap_s;
-  for (const AisPosition& a : obs.ais)
+  for_each_ais(obs, [&](const AisPosition& a) {
     if (a.own_ship && (!obs.vdo_mmsi || a.mmsi == *obs.vdo_mmsi)) own.points.push_back(raw_from(a));
+  });
   notes.push_back("own ship (" + mmsi_text(own.mmsi) + "): no GPS fix in the log, from the VDO reports (" +
                   std::to_string(own.points.size()) + ")");
   return own;
@@ -472,38 +473,42 @@ void build_own(Tracks& out, const Observations& obs, const OwnSource& own, const
   if (out.own.segments.empty()) out.notes.push_back("own track: no sample on the clock");
 }
 
-void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint32_t> own_mmsi,
-                   const TrackOptions& options, const TargetHook& on_target, int threads) {
-  // Indices into obs.ais, not copies of the points: each target's points are made only while its
-  // track is built (a day of 500 targets is 4.3 million reports).
+// A built target waiting to be stored in MMSI order.
+struct Slot {
+  std::optional<Track> track;
+  std::vector<std::string> notes;
+};
+
+// The targets among `reports` (all of each MMSI's, in input order), each built (and handed to the
+// hook) on its own, on any thread, into slots by MMSI. Returns the number of MMSIs.
+std::size_t build_group(const std::vector<AisPosition>& reports, Tracks& out, const Observations& obs,
+                        std::optional<std::uint32_t> own_mmsi, const TrackOptions& options, const TargetHook& on_target,
+                        int threads, std::map<std::uint32_t, Slot>& slots) {
+  // Indices into the reports, not copies of the points: each target's points are made only while
+  // its track is built (a day of 500 targets is 4.3 million reports).
   std::map<std::uint32_t, std::vector<std::size_t>> grouped;  // ascending MMSI, input order within
   // The own ship is --own-mmsi, else the VDO sender. With --own-mmsi naming another ship, the
   // logging ship (the VDO sender) is one of the targets that ship met; otherwise its VDO reports,
   // and any VDM report of its own MMSI, are the own ship and never a target.
   const std::optional<std::uint32_t> own = own_mmsi ? own_mmsi : obs.vdo_mmsi;
-  for (const AisPosition& a : obs.ais) {
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    const AisPosition& a = reports[i];
     if (own && a.mmsi == *own) continue;
     if (a.own_ship && !own_mmsi) continue;
-    grouped[a.mmsi].push_back(static_cast<std::size_t>(&a - obs.ais.data()));
+    grouped[a.mmsi].push_back(i);
   }
   std::vector<std::pair<std::uint32_t, std::vector<std::size_t>>> by_mmsi;
   by_mmsi.reserve(grouped.size());
   for (auto& [mmsi, indices] : grouped) by_mmsi.emplace_back(mmsi, std::move(indices));
   grouped.clear();
 
-  // Each target is built (and handed to the hook) on its own, on any thread; the tracks and the
-  // notes are then stored in MMSI order, so the result does not depend on the thread count.
-  struct Slot {
-    std::optional<Track> track;
-    std::vector<std::string> notes;
-  };
-  std::vector<Slot> slots(by_mmsi.size());
+  std::vector<Slot> built(by_mmsi.size());
   detail::parallel_for(by_mmsi.size(), threads, [&](std::size_t idx) {
     auto& [mmsi, indices] = by_mmsi[idx];
-    Slot& slot = slots[idx];
+    Slot& slot = built[idx];
     std::vector<RawPoint> points;
     points.reserve(indices.size());
-    for (const std::size_t i : indices) points.push_back(raw_from(obs.ais[i]));
+    for (const std::size_t i : indices) points.push_back(raw_from(reports[i]));
     std::vector<std::size_t>().swap(indices);
     Built b = build(std::move(points), *out.frame, options.max_gap_s, options);
     if (b.track.segments.empty()) {
@@ -519,14 +524,32 @@ void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint
     b.track.mmsi = mmsi;
     b.track.source = obs.vdo_mmsi && mmsi == *obs.vdo_mmsi ? "AIS VDO (the logging ship)" : "AIS VDM";
     b.track.statics = statics_of(obs, mmsi);
-    if (on_target) on_target(out.own, b.track);
+    if (on_target) on_target(*out.frame, out.own, b.track);
     slot.track = std::move(b.track);
   });
-  for (Slot& slot : slots) {
+  for (std::size_t idx = 0; idx < by_mmsi.size(); ++idx) slots[by_mmsi[idx].first] = std::move(built[idx]);
+  return by_mmsi.size();
+}
+
+void build_targets(Tracks& out, const Observations& obs, std::optional<std::uint32_t> own_mmsi,
+                   const TrackOptions& options, const TargetHook& on_target, int threads) {
+  // The tracks and the notes are stored in MMSI order, so the result depends neither on the
+  // thread count nor on how the reports were held.
+  std::map<std::uint32_t, Slot> slots;
+  std::size_t mmsis = 0;
+  if (obs.ais_spill.empty()) {
+    mmsis = build_group(obs.ais, out, obs, own_mmsi, options, on_target, threads, slots);
+  } else {
+    // Spilled (ObservationOptions::ais_memory_mb): one bucket at a time, so that only its reports,
+    // about a 64th, are in memory; every MMSI's are all in one bucket.
+    for (std::size_t b = 0; b < AisSpill::kBuckets; ++b)
+      mmsis += build_group(ais_bucket(obs, b), out, obs, own_mmsi, options, on_target, threads, slots);
+  }
+  for (auto& [mmsi, slot] : slots) {
     for (std::string& note : slot.notes) out.notes.push_back(std::move(note));
     if (slot.track) out.targets.push_back(std::move(*slot.track));
   }
-  out.notes.push_back("targets: " + std::to_string(out.targets.size()) + " tracks of " + std::to_string(by_mmsi.size()) +
+  out.notes.push_back("targets: " + std::to_string(out.targets.size()) + " tracks of " + std::to_string(mmsis) +
                       " MMSIs");
 }
 

@@ -3,13 +3,16 @@
 // the analysis results; the program only commits them to files.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "voyage/analysis/encounters.hpp"
 #include "voyage/analysis/observations.hpp"
+#include "voyage/analysis/track_feature_spool.hpp"
 #include "voyage/analysis/tracks.hpp"
 
 namespace voyage::analysis {
@@ -41,6 +44,13 @@ std::string own_steering_csv(const Tracks& t, const Observations& obs, double ma
 // Each track's features are written on `threads` OpenMP threads (0 = OpenMP's default) and joined
 // in order: the same bytes for any number.
 std::string tracks_geojson(const Tracks& t, int threads = 0);
+// The same bytes handed to `sink` in pieces (a block of tracks at a time), a target's features
+// taken from `spool` where it holds them (may be null): a day's 100 MB need not be in memory.
+void write_tracks_geojson(const Tracks& t, const TrackFeatureSpool* spool,
+                          const std::function<void(std::string_view)>& sink, int threads = 0);
+// One track's features as tracks_geojson writes them, each as ",\n{...}" (empty when no segment
+// has two ticks).
+std::string track_features_geojson(const LocalFrame& frame, const Track& track);
 
 // One Point per encounter at the target's position at the closest approach, with the encounter's
 // figures as properties (NaN as the string "NaN": JSON has no literal for it).

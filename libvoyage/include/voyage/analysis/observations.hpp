@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "voyage/analysis/ais_spill.hpp"
 #include "voyage/voyage_decoder.hpp"
 
 namespace voyage::analysis {
@@ -94,6 +95,8 @@ struct AisStatic {
 struct ObservationOptions {
   double max_backward_s = 5.0;  // a time this far before the clock is not a clock jump (rule 5) [s]
   double clock_lead_s = 2.0;    // rule 4: how far after the clock an AIS second may still fall [s]
+  double ais_memory_mb = 0.0;   // AIS position reports held in memory before they go to Observations::ais_spill
+                                // (0 = all in memory, as a caller that reads `ais` needs) [MB]
 };
 
 // What happened to the records: every record is used, not relevant (counted by formatter in
@@ -115,11 +118,27 @@ struct Observations {
   std::vector<RateObs> rates;
   std::vector<RudderObs> rudders;
   std::vector<SpeedObs> speeds;
-  std::vector<AisPosition> ais;       // VDM and VDO position reports
+  std::vector<AisPosition> ais;       // VDM and VDO position reports (those not spilled, the latest)
+  AisSpill ais_spill;                 // the earlier reports, when ais_memory_mb was reached (else empty)
   std::map<std::uint32_t, AisStatic> statics;  // merged per MMSI (type 24 A and B, 5, 19)
   std::optional<std::uint32_t> vdo_mmsi;       // the own ship's MMSI (the VDO sender), if any
   ObservationCounts counts;
 };
+
+// Every AIS position report of one bucket (AisSpill::bucket_of(mmsi) == bucket): the spilled ones,
+// then those in memory, in input order. Throws SpillError when the spill cannot be read.
+std::vector<AisPosition> ais_bucket(const Observations& obs, std::size_t bucket);
+// f(report) for every AIS position report: bucket by bucket (ais_bucket), so one MMSI's reports
+// come in input order, different MMSIs' not.
+template <class F>
+void for_each_ais(const Observations& obs, F&& f) {
+  if (obs.ais_spill.empty()) {
+    for (const AisPosition& a : obs.ais) f(a);
+    return;
+  }
+  for (std::size_t b = 0; b < AisSpill::kBuckets; ++b)
+    for (const AisPosition& a : ais_bucket(obs, b)) f(a);
+}
 
 // A RecordSink that turns the decoder's records into Observations. Feed several files through one
 // collector (one decoder per file, begin_file() between them) to merge them on one clock.
@@ -130,7 +149,8 @@ class ObservationCollector : public RecordSink {
   // A new input file: line numbers restart; the clock carries on (the files are of one voyage).
   void begin_file();
   // Room for n AIS position reports, so that a day's 4 million are not copied at every growth of
-  // the array (a hint: more are taken, fewer waste only untouched address space).
+  // the array (a hint: more are taken, fewer waste only untouched address space; never more than
+  // ais_memory_mb holds).
   void reserve_ais(std::size_t n);
   Observations take();  // what was collected; the collector is empty afterwards
 

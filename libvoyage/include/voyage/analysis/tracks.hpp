@@ -126,11 +126,11 @@ struct Tracks {
   std::vector<std::string> notes;   // what was missing, chosen or dropped, for the report
 };
 
-// Called with each target's track as soon as it is built, before it is stored, with the own track
-// already complete: a caller may find its encounters there and thin it. Targets are built on
+// Called with each target's track as soon as it is built, before it is stored, with the local
+// frame and the own track already complete: a caller may find its encounters there and thin it. Targets are built on
 // several threads: the hook is called once per target, for different targets at the same time
 // and in no set order, so it must be thread-safe.
-using TargetHook = std::function<void(const Track& own, Track& target)>;
+using TargetHook = std::function<void(const LocalFrame& frame, const Track& own, Track& target)>;
 
 // The own ship (MMSI `own_mmsi`, else the VDO sender) and every other MMSI's track. Targets are
 // built on `threads` OpenMP threads (0 = OpenMP's default); the result (tracks by ascending MMSI,
