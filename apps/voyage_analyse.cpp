@@ -99,6 +99,8 @@ CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
 
 namespace {
 
+constexpr std::size_t kTrackPlotEvery = 5;  // track.png draws a track at every 5th tick
+
 int analyse(const AnalyseFlags& f) {
   va::TrackOptions to;
   va::EncounterOptions eo;
@@ -127,9 +129,10 @@ int analyse(const AnalyseFlags& f) {
     decoder.finish();
   }
   va::Observations obs = f.sqlite.empty() ? collector.take() : load_store(f.sqlite);
-  // Encounters are found target by target as the tracks are built, and a target without one is
-  // thinned at once to what tracks.geojson draws of it, written as GeoJSON into a temporary file:
-  // memory then holds the full 1 s track only of the own ship and of the targets met.
+  // Encounters are found target by target as the tracks are built. A target's map features
+  // (tracks.geojson) are written into a temporary file at once; a target without an encounter is
+  // then dropped to its counts, one with encounters is cut to them (the replays, encounters.geojson)
+  // and to what track.png draws: memory holds the full 1 s track of the own ship only.
   std::optional<va::EncounterFinder> finder;
   va::TrackFeatureSpool map_spool;
   const auto set_aside = [&](const va::LocalFrame& frame, va::Track& target) {
@@ -149,7 +152,10 @@ int analyse(const AnalyseFlags& f) {
           [&](const va::LocalFrame& frame, const va::Track& own, va::Track& target) {
             if (own.segments.empty()) return set_aside(frame, target);  // no encounter is possible
             std::call_once(made, [&] { finder.emplace(own, eo, to.step_s); });
-            if (finder->add(target) == 0) set_aside(frame, target);
+            std::vector<std::pair<double, double>> spans;
+            if (finder->add(target, &spans) == 0) return set_aside(frame, target);
+            map_spool.put(target.mmsi, va::track_features_geojson(frame, target));
+            va::trim_track(target, spans, kTrackPlotEvery);
           },
           f.threads);
     } catch (const std::invalid_argument& e) {
@@ -191,7 +197,7 @@ int analyse(const AnalyseFlags& f) {
   files.emplace_back("statistics.json", va::statistics_json(run, obs, tracks, enc).dump(2) + "\n");
   std::vector<std::string> plots;
   if (!f.no_plots && tracks.frame) {
-    const va::TracksPlotData tp = va::tracks_plot_data(tracks, enc);
+    const va::TracksPlotData tp = va::tracks_plot_data(tracks, enc, kTrackPlotEvery);
     files.emplace_back("track.png", render_png("plots/voyage-track", {{"own", tp.own}, {"targets", tp.targets}, {"cpa", tp.cpa}},
                                                {{"title", "'own ship and the targets it met (local plane, m)'"}}));
     plots.push_back("track.png");

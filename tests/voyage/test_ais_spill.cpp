@@ -165,3 +165,44 @@ TEST_CASE("write_tracks_geojson: targets set aside in the spool give the same by
   // Without the spool the set-aside targets are missing (so the spool is what supplied them).
   CHECK(va::tracks_geojson(tracks).size() < want.size());
 }
+
+TEST_CASE("trim_track: a met target keeps its encounters' ticks and draws as before", "[spill][trim]") {
+  const va::LocalFrame f(58.0, 11.0);
+  const va::Observations obs = fleet_log(f);
+  const va::Tracks full = va::build_tracks(obs, std::nullopt, va::TrackOptions{});
+  va::Tracks cut = full;
+  const double t0 = 1.6e9;
+  // Target 7 has two segments (a gap of 200 s); spans over both, one overlapping another, given
+  // out of order.
+  const std::vector<std::pair<double, double>> spans{{t0 + 330, t0 + 360}, {t0 + 20, t0 + 60}, {t0 + 40, t0 + 80}};
+  for (va::Track& tr : cut.targets) va::trim_track(tr, spans, 5);
+  va::EncounterResult met;
+  for (const va::Track& tr : full.targets) {
+    va::Encounter e;
+    e.target_mmsi = tr.mmsi;
+    met.encounters.push_back(e);
+  }
+  // track.png's data: the same bytes from the plot outlines as from the full tracks.
+  CHECK(va::tracks_plot_data(cut, met, 5).targets == va::tracks_plot_data(full, met, 5).targets);
+  const va::Track& a = full.targets[7];
+  const va::Track& b = cut.targets[7];
+  REQUIRE(a.segments.size() == 2);
+  CHECK(b.segments.size() == 2);  // 20-80 s in the first segment, 330-360 s in the second
+  std::size_t inside = 0;
+  for (const va::TrackSegment& s : a.segments)
+    for (const va::TrackSample& x : s.samples) {
+      const bool in = (x.t >= t0 + 20 && x.t <= t0 + 80) || (x.t >= t0 + 330 && x.t <= t0 + 360);
+      const va::TrackSample* y = va::sample_at(b, x.t, 1.0);
+      INFO("t " << x.t - t0);
+      if (in) {
+        ++inside;
+        REQUIRE(y);
+        CHECK(y->north_m == x.north_m);
+        CHECK(y->east_m == x.east_m);
+      } else {
+        CHECK(y == nullptr);
+      }
+    }
+  CHECK(inside >= 61 + 31 - 10);  // the first segment may start after t0 + 20 (its first report)
+  CHECK(b.counts.samples == a.counts.samples);  // the counts tell what the track was
+}

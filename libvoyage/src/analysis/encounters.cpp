@@ -426,7 +426,7 @@ EncounterFinder::~EncounterFinder() = default;
 EncounterFinder::EncounterFinder(EncounterFinder&&) noexcept = default;
 EncounterFinder& EncounterFinder::operator=(EncounterFinder&&) noexcept = default;
 
-std::size_t EncounterFinder::add(const Track& target) {
+std::size_t EncounterFinder::add(const Track& target, std::vector<std::pair<UtcSeconds, UtcSeconds>>* spans) {
   Impl& f = *impl_;
   const TickIndex ticks = index_ticks(target, f.step_s);
   if (ticks.empty()) return 0;
@@ -441,6 +441,8 @@ std::size_t EncounterFinder::add(const Track& target) {
     }
     found.push_back(make_encounter(target.mmsi, std::move(run), f.options, f.step_s));
   }
+  if (spans)
+    for (const Encounter& e : found) spans->emplace_back(e.series.front().t, e.series.back().t);
   const std::lock_guard<std::mutex> lock(f.mutex);
   ++f.result.counts.targets;
   f.unusable += scan.unusable_ticks;

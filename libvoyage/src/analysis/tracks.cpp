@@ -593,6 +593,32 @@ void thin_track(Track& track, std::size_t every) {
   track.segments.shrink_to_fit();
 }
 
+void trim_track(Track& track, const std::vector<std::pair<UtcSeconds, UtcSeconds>>& spans, std::size_t plot_every) {
+  if (plot_every == 0) plot_every = 1;
+  std::vector<TrackSegment> kept;
+  for (TrackSegment& seg : track.segments) {
+    TrackOutline o;
+    o.samples = seg.samples.size();
+    o.vertices.reserve(seg.samples.size() / plot_every + 1);
+    for (std::size_t k = 0; k < seg.samples.size(); k += plot_every)
+      o.vertices.push_back({seg.samples[k].t, seg.samples[k].north_m, seg.samples[k].east_m});
+    track.plot.push_back(std::move(o));
+    // The pieces inside a span, in time order (the spans may come in any order, and overlap).
+    TrackSegment piece;
+    for (const TrackSample& x : seg.samples) {
+      const bool inside = std::any_of(spans.begin(), spans.end(), [&](const auto& s) { return x.t >= s.first && x.t <= s.second; });
+      if (inside) {
+        piece.samples.push_back(x);
+      } else if (!piece.samples.empty()) {
+        kept.push_back(std::move(piece));
+        piece = {};
+      }
+    }
+    if (!piece.samples.empty()) kept.push_back(std::move(piece));
+  }
+  track.segments = std::move(kept);
+}
+
 const TrackSample* sample_at(const Track& track, UtcSeconds t, double step_s) {
   if (!(step_s > 0.0) || !std::isfinite(t)) return nullptr;
   // Tick times k*step computed elsewhere may differ in the last bits; a thousandth of a step is

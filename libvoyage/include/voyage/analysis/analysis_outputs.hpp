@@ -62,6 +62,7 @@ std::string encounters_geojson(const Tracks& t, const EncounterResult& r);
 struct TracksPlotData {
   std::string own, targets, cpa;  // targets: one block per MMSI, blank-line separated
 };
+// A trimmed target (trim_track) is drawn from its `plot`, at the ticks trim_track kept.
 TracksPlotData tracks_plot_data(const Tracks& t, const EncounterResult& r, std::size_t every = 5);
 
 // Encounter i's (0-based) ticks for plotting: t_s (from its first tick), range_m, dcpa_m, tcpa_s;

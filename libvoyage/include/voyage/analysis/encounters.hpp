@@ -100,7 +100,8 @@ class EncounterFinder {
   ~EncounterFinder();
   EncounterFinder(EncounterFinder&&) noexcept;
   EncounterFinder& operator=(EncounterFinder&&) noexcept;
-  std::size_t add(const Track& target);  // the target's encounters (kept inside the finder)
+  // The target's encounters (kept inside the finder); with `spans`, their first and last ticks too.
+  std::size_t add(const Track& target, std::vector<std::pair<UtcSeconds, UtcSeconds>>* spans = nullptr);
   EncounterResult finish() &&;           // every encounter by start time, counts and notes
 
  private:

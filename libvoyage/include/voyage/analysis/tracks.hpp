@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "voyage/analysis/observations.hpp"
@@ -99,12 +100,20 @@ struct Track {
   // A thinned track (thin_track): segments is empty and this is the track for drawing. Empty
   // otherwise.
   std::vector<TrackOutline> outline;
+  // A trimmed track (trim_track): its samples at every plot_every-th tick of each segment as it
+  // was, what track.png draws (tracks_plot_data). Empty otherwise.
+  std::vector<TrackOutline> plot;
 };
 
 // Replaces the track's segments by their outline, one vertex per `every` ticks and each segment's
 // last (what tracks.geojson draws of a target). voyage analyse thins every target that has no
 // encounter as soon as it is built, so that a day of 500 targets does not hold 43 million samples.
 void thin_track(Track& track, std::size_t every = 10);
+// Keeps of the track's samples only those within the spans [from, to] (inclusive; its
+// encounters), the segments cut there, and draws the rest into `plot` first: each segment's
+// samples at ticks 0, plot_every, 2 plot_every, ... (not its last). voyage analyse trims a target
+// it met, so that a day-long target does not hold 86 400 samples for a 20-minute encounter.
+void trim_track(Track& track, const std::vector<std::pair<UtcSeconds, UtcSeconds>>& spans, std::size_t plot_every = 5);
 // One segment's outline: its samples at ticks 0, every, 2 every, ... with the last in place of the
 // final one short of it.
 TrackOutline outline_of(const TrackSegment& segment, std::size_t every);
