@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Measures `voyage analyse` end to end (read, decode, tracks, encounters, outputs) on synthesised
 # logs: one hour of the own ship at 1 Hz with N targets reporting every 10 s (voyage synth), for
-# N = 50, 200, 500, then the day issue 13 names (24 h, 500 targets, 4.3 million AIS reports, a
+# N = 50, 200, 500, six hours with 500, then the day issue 13 names (24 h, 500 targets, 4.3 million AIS reports, a
 # 245 MB log; needs about 3 GB of memory and 1 GB of temporary disk), and reports wall time, lines
 # per second and peak memory (GNU time's maximum resident set). Writes
 # results/voyage-decode/voyage-analyse-bench-DATE.json.
@@ -21,7 +21,10 @@ initial: {y_m: 0.0}
 simulation: {dt_s: 1.0, horizon_s: 3600}
 YAML
 "$bin/sim-los" --config "$tmp/hour.yaml" --csv "$tmp/own-3600.csv" --quiet --json /dev/null
-# The day the issue names: the same ship for 24 h on a 1000 km leg.
+# Six hours (memory against the log's length), then the day the issue names: the same ship on a
+# 400 km and a 1000 km leg.
+sed 's/horizon_s: 3600/horizon_s: 21600/; s/100000, 0/400000, 0/' "$tmp/hour.yaml" > "$tmp/six.yaml"
+"$bin/sim-los" --config "$tmp/six.yaml" --csv "$tmp/own-21600.csv" --quiet --json /dev/null
 sed 's/horizon_s: 3600/horizon_s: 86400/; s/100000, 0/1000000, 0/' "$tmp/hour.yaml" > "$tmp/day.yaml"
 "$bin/sim-los" --config "$tmp/day.yaml" --csv "$tmp/own-86400.csv" --quiet --json /dev/null
 out="$root/results/voyage-decode/voyage-analyse-bench-$(date -u +%F).json"
@@ -62,13 +65,14 @@ PY
   rm -rf "$log" "$tmp/out-$n-$secs"
 }
 for n in 50 200 500; do bench_one "$n" 3600; done
+bench_one 500 21600
 bench_one 500 86400
 echo "]" >> "$tmp/rows.json"
 python3 - "$tmp/rows.json" "$out" <<'PY'
 import json, platform, sys
 rows = json.load(open(sys.argv[1]))
 doc = {"tool": "scripts/bench-voyage-analyse.sh", "machine": platform.processor() or platform.machine(),
-       "cores_used": 1, "note": "own ship at 1 Hz for log_s seconds; targets report every 10 s", "runs": rows}
+       "cores_used": 2, "note": "own ship at 1 Hz for log_s seconds; targets report every 10 s", "runs": rows}
 json.dump(doc, open(sys.argv[2], "w"), indent=1)
 print(sys.argv[2])
 PY
