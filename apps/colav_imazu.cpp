@@ -118,6 +118,7 @@ json options_json(const ImazuOptions& o) {
           {"resume", colav::sim::to_string(o.resume)},
           {"way_back", colav::sim::to_string(o.way_back)},
           {"return_step_deg", rad_to_deg(o.return_step_rad)},
+          {"converging_steps", o.converging_steps},
           {"lookahead_lengths", o.lookahead_lengths},
           {"side_threshold_m", o.side_threshold_m},
           {"return_tolerance_m", o.return_tolerance_m},
@@ -181,7 +182,8 @@ const char* kChoices =
     "  lower propeller speed). Least certain: cases 8, 12, 16, 22.\n"
     "- Speeds: the own ship at its straight-run trim (speed over ground); equal-speed targets at that speed, so they\n"
     "  start 6 NM from the origin; the overtaken target 0.7 of it (4.2 NM).\n"
-    "- Route and guidance: straight north from the start to 6 NM beyond the origin (the goal); proportional LOS with\n"
+    "- Route and guidance: straight north from the start to imazu.route_beyond_m (6 NM) beyond the origin (the goal);\n"
+    "  proportional LOS with\n"
     "  look-ahead imazu.lookahead_lengths x L and the toolkit's PD autopilot (libguidance), called step by step, not\n"
     "  through simulate(), which cannot switch to an avoidance course.\n"
     "- Several targets: all constraints at once. A target triggers when, on the way LOS steers (imazu.way_back:\n"
@@ -202,14 +204,18 @@ const char* kChoices =
     "  at >= D over twice the horizon (0 = hold the avoidance course). The first version tested the LOS course of the moment as a straight\n"
     "  line (imazu.way_back: los-course): off the route that line crosses ahead of a target the curved way back does\n"
     "  not, so the ship resumed, met the target again and re-planned: up to 4 resumes in a passing case, 11 in a slow\n"
-    "  overtaking (COLREG Rule 8(b): avoid a succession of small alterations). Step courses stop at the route course:\n"
-    "  a held course converging on the route would carry the ship across it, ahead of the traffic it avoids.\n"
+    "  overtaking (COLREG Rule 8(b): avoid a succession of small alterations). With imazu.converging_steps (default\n"
+    "  true) the steps go on to courses converging on the route at 30 degrees or less, each tested as the dogleg to the\n"
+    "  route and along it and captured on the route course there; and a clear LOS way back steeper than 30 degrees is\n"
+    "  taken at 30 degrees instead when that is clear too (a steep kinematic way back is optimistic: the ship slows and\n"
+    "  lags in the turn). Without them, step courses stop at the route course: a held converging course would carry\n"
+    "  the ship across the route, ahead of the traffic it avoids.\n"
     "  Variants compared in results/colav-imazu (scripts/imazu-variants.sh).\n"
     "- Pass: no target inside the own ship's Fujii-Tanaka domain (ellipse 4 L x 1.6 L semi-axes about the own ship),\n"
     "  COLREG-consistent side (the first cross-track excursion beyond imazu.side_threshold_m is to starboard when any\n"
     "  target is HO or GW at t = 0, Tam & Bucknall classes; never to port otherwise), goal reached, and back on the\n"
     "  route there (|cross-track| <= imazu.return_tolerance_m). Also reported: each target's Safe-Guard Ring entered.\n"
-    "- Extra distance: distance sailed from the start to the goal minus the route's length (12 NM).\n";
+    "- Extra distance: distance sailed from the start to the goal minus the route's length (imazu.start_range_m + imazu.route_beyond_m, 12 NM by default).\n";
 
 std::string report_md(const ImazuBatchResult& b, const ImazuOptions& o, const Ship& ship, const std::string& config,
                       double seconds) {
@@ -392,7 +398,7 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
       "stand_on_trigger_s", "rudder_deg",     "max_course_change_deg", "course_step_deg", "replan_fraction",
       "replan_interval_s", "min_hold_s",      "lookahead_lengths", "side_threshold_m", "return_tolerance_m",
       "rd_m",           "dt_s",               "max_duration_s",  "sample_interval_s", "resume",
-      "way_back",       "return_step_deg"};
+      "way_back",       "return_step_deg",    "converging_steps"};
   for (const auto& kv : block) {
     const std::string k = kv.first.as<std::string>();
     const std::string key = "imazu." + k;
@@ -412,6 +418,10 @@ void apply_imazu_yaml(ImazuOptions& o, const std::string& text, const std::strin
       using colav::sim::ImazuResume;
       o.resume = yaml_choice<ImazuResume>(
           v, key, {{"clear-return", ImazuResume::clear_return}, {"past-cpa", ImazuResume::past_cpa}}, src);
+      continue;
+    }
+    if (k == "converging_steps") {
+      o.converging_steps = yaml_choice<bool>(v, key, {{"true", true}, {"false", false}}, src);
       continue;
     }
     if (k == "way_back") {
@@ -476,7 +486,8 @@ CLI::App* add_imazu_command(CLI::App& app, ImazuFlags& f) {
   g->footer("Config (--config FILE, YAML): an `imazu:` block with any of cases (a list or a range {from, to, step}),\n"
             "start_range_m, route_beyond_m, passing_distance_m, tcpa_trigger_s, stand_on_trigger_s, rudder_deg,\n"
             "max_course_change_deg, course_step_deg, replan_fraction, replan_interval_s, min_hold_s, lookahead_lengths,\n"
-            "side_threshold_m, return_tolerance_m, rd_m, dt_s, max_duration_s, sample_interval_s, return_step_deg, way_back\n"
+            "side_threshold_m, return_tolerance_m, rd_m, dt_s, max_duration_s, sample_interval_s, return_step_deg, converging_steps\n"
+            "(true | false), way_back\n"
             "(los-path | los-course), resume (clear-return |\n"
             "past-cpa). Examples:\n"
             "  colav imazu --out imazu-out\n"

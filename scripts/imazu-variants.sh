@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The 22 Imazu cases under each rule for the way back to the route (libcolav imazu.hpp): the
 # first version (the LOS course of the moment as a straight line, no return steps), the LOS path
-# without steps, and the LOS path with steps back of 10, 20, 30 (the default), 45 and 90 degrees,
-# each also with resume: past-cpa for the default. Writes results/colav-imazu/README.md (the table)
+# without steps, the LOS path with steps back of 10, 20, 30 (the default), 45 and 90 degrees, the
+# default without converging steps (the fifth session's default), with resume: past-cpa, and the
+# default and the fifth session's rule with the goal 12 NM past the meeting point instead of 6. Writes results/colav-imazu/README.md (the table)
 # and results/colav-imazu/default/ (cases.csv, targets.csv, summary.json, report.md of the default).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -21,6 +22,9 @@ variant path-hold '  return_step_deg: 0\n'
 for s in 10 20 45 90; do variant "path-step-$s" "  return_step_deg: $s\n"; done
 variant default ''
 variant default-past-cpa '  resume: past-cpa\n'
+variant no-converging '  converging_steps: false\n'
+variant goal-12 '  route_beyond_m: 22224\n'
+variant goal-12-no-converging '  route_beyond_m: 22224\n  converging_steps: false\n'
 out="$root/results/colav-imazu"
 mkdir -p "$out"
 rm -rf "$out/default"
@@ -32,12 +36,15 @@ tmp, dest = sys.argv[1], sys.argv[2]
 rows = [
     ("first", "los-course, no steps (the first version)"),
     ("path-hold", "los-path, no steps (hold the avoidance course)"),
+    ("no-converging", "los-path, steps of 30 deg, none converging (the fifth session's default)"),
     ("path-step-10", "los-path, steps of 10 deg"),
     ("path-step-20", "los-path, steps of 20 deg"),
-    ("default", "los-path, steps of 30 deg (default)"),
+    ("default", "los-path, steps of 30 deg, converging (default)"),
     ("path-step-45", "los-path, steps of 45 deg"),
-    ("path-step-90", "los-path, back to parallel only (90 deg)"),
+    ("path-step-90", "los-path, back to parallel and then 90 deg converging"),
     ("default-past-cpa", "default with resume: past-cpa"),
+    ("goal-12", "default, goal 12 NM past the meeting point (not 6)"),
+    ("goal-12-no-converging", "none converging, goal 12 NM past the meeting point"),
 ]
 lines = [
     "# Imazu: the way back to the route",

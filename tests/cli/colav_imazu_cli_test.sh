@@ -116,6 +116,27 @@ printf 'imazu:\n  return_step_deg: 0\n' > hold.yaml
 run 0 imazu --case 3 --config hold.yaml --no-plots --no-replay --out steps-hold
 check "case 3 holding the avoidance course ends far off the route" csvc steps-hold/cases.csv \
   "rows[0]['passed'] == '0' and float(rows[0]['final_cross_track_m']) > 1852"
+# Converging steps: in case 7 (an overtaking at 0.7 of the own speed and a crossing ship) the ship
+# returns at 30 degrees once that passes everyone at D; without them it runs parallel until the
+# LOS way back clears, which comes after the goal. With the goal 12 NM past the meeting point,
+# every case is back on the route.
+run 0 imazu --case 7 --no-plots --no-replay --out conv-default
+printf 'imazu:\n  converging_steps: false\n' > noconv.yaml
+run 0 imazu --case 7 --config noconv.yaml --no-plots --no-replay --out conv-off
+check "case 7: converging steps end nearer the route (< 500 m) than none (> 2 km)" python3 - <<'PY'
+import csv
+a = list(csv.DictReader(open("conv-default/cases.csv")))[0]
+b = list(csv.DictReader(open("conv-off/cases.csv")))[0]
+assert abs(float(a["final_cross_track_m"])) < 500 < 2000 < abs(float(b["final_cross_track_m"])), (a, b)
+assert float(a["min_distance_m"]) > 1852 * 0.9, a  # still passing everyone at about D
+PY
+check "summary names converging_steps" pyc conv-default/summary.json "d['imazu']['converging_steps'] is True"
+printf 'imazu:\n  route_beyond_m: 22224\n' > goal12.yaml
+run 0 imazu --config goal12.yaml --no-plots --no-replay --out goal12
+check "goal 12 NM past the meeting point: all 22 pass" csvc goal12/cases.csv \
+  "len(rows) == 22 and all(r['passed'] == '1' for r in rows)"
+printf 'imazu:\n  converging_steps: sometimes\n' > badconv.yaml
+check_bad_config "bad converging_steps" imazu.converging_steps bad9 imazu --config badconv.yaml --no-plots
 printf 'imazu:\n  resume: past-cpa\n' > pastcpa.yaml
 run 0 imazu --case 4 --config pastcpa.yaml --no-plots --no-replay --out resume-past
 check "past-cpa resumes later, or never" python3 - <<'PY'

@@ -90,6 +90,10 @@ constexpr double kOnRoute_m = 10.0;      // closer to the route than this, the w
 // target from beyond the horizon at 736 m).
 constexpr double kReturnHorizonFactor = 2.0;
 constexpr double kMinParallelChange_rad = 3.14159265358979323846 / 180.0;  // back to the route course: 1 deg or more
+// A converging step (converging_steps) meets the route at this angle or less: 30 degrees, an
+// intercept angle seamen use to rejoin a track, and one at which the kinematic way back stays
+// close to the ship's own (a 30 degree turn costs the MMG ship little speed).
+constexpr double kMaxConverging_rad = 30.0 * 3.14159265358979323846 / 180.0;
 
 void predict_way_back(std::vector<Vec2>& path, Vec2 p, const guidance::Leg& leg, double lookahead_m, double speed,
                       double drift, double horizon_s) {
@@ -117,6 +121,28 @@ void predict_way_back(std::vector<Vec2>& path, Vec2 p, const guidance::Leg& leg,
     a += h * da;
     e += h * de;
     path[k + 1] = {leg.x0 + a * leg.cos_c - e * leg.sin_c, leg.y0 + a * leg.sin_c + e * leg.cos_c};
+  }
+}
+
+// A converging step back (imazu.hpp, converging_steps): the held course `course` (over ground)
+// until the route, then the route course, sampled as predict_way_back's path (kWayBackStep_s
+// apart: the corner is cut by a chord, 11 m for a 30 degree step at 8.5 m/s, against a D of
+// 1852 m). The ship is captured on the route course there (run_on), so this is the way it goes.
+void predict_dogleg(std::vector<Vec2>& path, Vec2 p, const guidance::Leg& leg, double course, double speed,
+                    double horizon_s) {
+  const auto n = static_cast<std::size_t>(std::ceil(horizon_s / kWayBackStep_s - 1e-9));
+  const guidance::PathErrors<double> e0 = guidance::path_errors(leg, p.north, p.east);
+  const double rel = course - leg.course;
+  const double de = speed * std::sin(rel), da = speed * std::cos(rel);  // in the leg's frame
+  // When it reaches the route (de converges: e0 * de < 0).
+  const double t_route = e0.cross_track * de < 0.0 ? -e0.cross_track / de : std::numeric_limits<double>::infinity();
+  path.resize(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * kWayBackStep_s;
+    const double tc = std::min(t, t_route);
+    const double a = e0.along + da * tc + speed * (t - tc);
+    const double e = e0.cross_track + de * tc;
+    path[k] = {leg.x0 + a * leg.cos_c - e * leg.sin_c, leg.y0 + a * leg.sin_c + e * leg.cos_c};
   }
 }
 
@@ -264,6 +290,8 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
   std::vector<Vec2> pos(nt);
   bool side_named = false;
   std::vector<Vec2> way;  // the predicted way back (way_back = los-path)
+  std::vector<Vec2> dogleg;  // a converging step's way to the route and along it
+  double converging_side = 0.0;  // the side (sign of the cross-track) a converging step was taken from; 0 = none held
   // Within kOnRoute_m of the route the LOS course's straight line stands for the path (it strays
   // from it by at most horizon x speed x kOnRoute_m / Delta, 130 m with the defaults, against a D
   // of 1852 m), which is also exactly the first version's test.
@@ -343,6 +371,13 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         }
       }
     } else {
+      // A converging step ends on the route: from there the route course (the dogleg it was
+      // tested as), until the way back clears.
+      if (converging_side != 0.0 && (pe.cross_track * converging_side <= kOnRoute_m)) {
+        course_cmd = L.course;
+        turning = false;
+        converging_side = 0.0;
+      }
       // Re-plan further to starboard when the turn's lag eats into a pass.
       bool short_pass = false;
       for (std::size_t i = 0; i < nt; ++i)
@@ -352,6 +387,7 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         if (pl.alpha_rad > 0.0) {
           course_cmd += pl.alpha_rad;
           turning = true;
+          converging_side = 0.0;
         }
       }
       // Resume: the way back passes everybody at >= D (and, with resume = past_cpa, the targets
@@ -362,17 +398,54 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         if (way_conflict(now[i], o.tcpa_trigger_s)) done = false;
       for (std::size_t i = 0; done && o.resume == ImazuResume::past_cpa && i < nt; ++i)
         if (out.targets[i].caused_avoidance && approach_on(p, course_cmd, speed, now[i]).t_s > 0.0) done = false;
-      if (tested && !done && o.return_step_rad > 0.0 && t - t_return >= o.min_hold_s) {
+      // A converging step to course c: clear when its dogleg passes everybody at >= D over
+      // kReturnHorizonFactor horizons; taken, it is held until the route (captured there).
+      const double step_horizon = kReturnHorizonFactor * o.tcpa_trigger_s;
+      const auto dogleg_clear = [&](double c) {
+        predict_dogleg(dogleg, p, L, c, speed, step_horizon);
+        for (std::size_t i = 0; i < nt; ++i)
+          if (conflicts_on_path(dogleg, now[i], d, step_horizon)) return false;
+        return true;
+      };
+      const auto take_step = [&](double c, bool converging) {
+        course_cmd = c;
+        turning = false;  // the autopilot turns back (to port) and holds it
+        t_return = t;
+        converging_side = converging ? (pe.cross_track > 0.0 ? 1.0 : -1.0) : 0.0;
+        ++out.return_steps;
+      };
+      // The way back is clear but steeper than kMaxConverging_rad (from far off the route): the
+      // kinematic prediction is optimistic there (the ship slows in the turn and lags), and
+      // resuming on it met the target again (cases 17, 20 on a longer route). Return on that
+      // course instead when it is clear too, and resume once the LOS way back is no steeper.
+      if (done && o.converging_steps && o.return_step_rad > 0.0 && std::abs(pe.cross_track) > kOnRoute_m) {
+        const double los_rel = guidance::ssa(course_los - L.course);
+        if (los_rel * pe.cross_track < 0.0 && std::abs(los_rel) > kMaxConverging_rad + 1e-9) {
+          if (converging_side != 0.0) {
+            done = false;  // on a converging step already
+          } else if (const double c = L.course + std::copysign(kMaxConverging_rad, los_rel); dogleg_clear(c)) {
+            take_step(c, true);
+            done = false;
+          }
+        }
+      }
+      if (tested && !done && converging_side == 0.0 && o.return_step_rad > 0.0 && t - t_return >= o.min_hold_s) {
         // Step back towards the route: the course of the grid route course + k return_step_rad
         // nearest the LOS course (between it and the held course, a whole step or more from the
         // latter: a step back is a change of course, not a trim) on which everybody passes at
         // >= D over kReturnHorizonFactor horizons. A held course is a straight line, so this test
         // is exact.
         const double from = guidance::ssa(course_cmd - L.course);
-        // Never past the route course: a held course converging on the route would carry the
-        // ship across it, ahead of the traffic it avoids; the LOS way back does the converging.
+        // Without converging_steps, never past the route course: a held converging course would
+        // carry the ship across the route, ahead of the traffic it avoids (case 1, before the
+        // capture on the route); the LOS way back then does all the converging.
         const double los_rel = guidance::ssa(course_los - L.course);
-        const double to = los_rel * pe.cross_track < 0.0 ? 0.0 : los_rel;
+        // With them, no steeper than kMaxConverging_rad: the LOS way back does the rest, once it
+        // is no steeper either.
+        const bool los_converges = los_rel * pe.cross_track < 0.0;
+        const double to = !los_converges        ? los_rel
+                          : !o.converging_steps ? 0.0
+                                                : std::copysign(std::min(std::abs(los_rel), kMaxConverging_rad), los_rel);
         const double step = o.return_step_rad;
         const double dir = to < from ? 1.0 : -1.0;  // from the LOS end towards the held course
         const double j_first = dir > 0.0 ? std::ceil(to / step - 1e-9) : std::floor(to / step + 1e-9);
@@ -380,14 +453,17 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         // course is 19 degrees off would otherwise hold it, diverging, until the goal (case 3).
         for (double j = j_first; dir * (from - j * step) >= (j == 0.0 ? kMinParallelChange_rad : step - 1e-9); j += dir) {
           const double c = L.course + j * step;
+          // Converging: the dogleg to the route and along it, where the ship is captured.
+          const bool converges = j * pe.cross_track < 0.0 && std::abs(pe.cross_track) > kOnRoute_m;
           bool clear = true;
-          for (std::size_t i = 0; clear && i < nt; ++i)
-            clear = !conflicts(approach_on(p, c, speed, now[i]), d, kReturnHorizonFactor * o.tcpa_trigger_s);
+          if (converges) {
+            clear = dogleg_clear(c);
+          } else {
+            for (std::size_t i = 0; clear && i < nt; ++i)
+              clear = !conflicts(approach_on(p, c, speed, now[i]), d, step_horizon);
+          }
           if (clear) {
-            course_cmd = c;
-            turning = false;  // the autopilot turns back (to port) and holds it
-            t_return = t;
-            ++out.return_steps;
+            take_step(c, converges);
             break;
           }
         }
@@ -395,6 +471,7 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
       if (done) {
         avoiding = false;
         turning = false;
+        converging_side = 0.0;
         out.t_resumed_s = t;
         ++out.resumes;
         psi_e_prev = guidance::autopilot_heading_error(psi_los, psi);  // no derivative kick at the switch

@@ -57,16 +57,26 @@
 // the route at most every min_hold_s: to the course route course + k return_step_rad (k whole)
 // nearest the LOS course, at least one step from the held course (the route course itself: 1
 // degree or more), on which everybody passes at >= D over twice the trigger horizon (a step is
-// held until the way back clears; a held course is a straight line, so that test is exact), never
-// past the route course (a held course converging on the route would carry the ship across it,
-// ahead of the traffic it avoids; converging is the LOS way back's job). What the rules give
+// held until the way back clears; a held course is a straight line, so that test is exact). With
+// converging_steps (the default) the steps go on past the route course to courses converging on
+// the route at 30 degrees or less: such a course is tested as the dogleg it is (straight to the
+// route, then along it, sampled like the LOS way back) and the ship is captured on the route
+// course when it gets there (within 10 m). And when the LOS way back is clear but steeper than 30
+// degrees, the ship returns at 30 degrees instead if that is clear too, and resumes once the LOS
+// way back is no steeper: the kinematic prediction of a steep way back is optimistic (the ship
+// slows and lags in the turn). Without converging_steps, never past the route course: a held
+// converging course would carry the ship across the route, ahead of the traffic it avoids (it did
+// in case 1, before the capture), and the LOS way back does all the converging. What the rules give
 // (results/colav-imazu, scripts/imazu-variants.sh): 16 of 22 pass with the first version
-// (weaving: up to 4 resumes in a passing case, 11 in a failing one) and 17 with the default,
-// every passing case one manoeuvre; without the steps 16 pass and the extra distance of the
-// passing cases is 56 km summed against 35; any step from 10 to 90 degrees passes the same 17.
-// The five failures (7, 15, 17, 20, 22: an overtaken target at 0.7 of the own speed on the route
-// and one or two more) end 2.0-2.9 km off the route at the goal, where the first version ended
-// them 290-550 m off, weaving.
+// (weaving: up to 4 resumes in a passing case, 11 in a failing one), 17 with converging_steps
+// false and 17 with the default, every passing case one manoeuvre; the extra distance of the
+// passing cases is 56 km summed without steps, 35.5 km without converging steps, 31.5 km with
+// them. Steps of 20 and 30 degrees pass the same 17; 10, 45 and 90 degrees lose case 3 (its way
+// back is marginal: 27 m off at the goal without converging). The five failures (7, 15, 17, 20, 22:
+// an overtaken target at 0.7 of the own speed on the route and one or two more) end 0.27-2.9 km
+// off the route at the goal (2.0-2.9 km without converging steps); with the goal 12 NM past the
+// meeting point (route_beyond_m) all 22 pass, 17 and 20 with a second avoidance of the
+// overtaken ship after resuming on a steep way back.
 //
 // Measured per target: least distance (refined inside each step), Fujii-Tanaka domain of the own
 // ship violated (and for how long), the target's Safe-Guard Ring entered; per case: the side of
@@ -142,6 +152,7 @@ struct ImazuOptions {
   ImazuResume resume = ImazuResume::clear_return;  // when LOS guidance takes over again (see above)
   ImazuWayBack way_back = ImazuWayBack::los_path;   // the way back the trigger and the resume test
   double return_step_rad = deg_to_rad(30.0);        // step back towards the route in these steps while the way back conflicts; 0 = hold
+  bool converging_steps = true;                      // steps may converge on the route at <= 30 deg (tested as the dogleg, captured on the route)
   double lookahead_lengths = 3.0;         // LOS look-ahead Delta = this x own length (proportional LOS)
   double side_threshold_m = 50.0;         // the first cross-track excursion beyond this names the turn side [m]
   double return_tolerance_m = 50.0;       // back on the route: |cross-track| below this at the goal [m]
