@@ -588,6 +588,12 @@ void ObservationCollector::reserve_ais(std::size_t n) { impl_->out.ais.reserve(s
 
 Observations ObservationCollector::take() {
   Observations out = std::move(impl_->out);
+  // Once anything went to the spill, the rest goes too, and the budget's memory is given back:
+  // the tracks are built a bucket at a time from the files alone.
+  if (!out.ais_spill.empty()) {
+    out.ais_spill.spill(out.ais);
+    std::vector<AisPosition>().swap(out.ais);
+  }
   out.counts.ais_positions = out.ais.size() + out.ais_spill.size();
   impl_ = std::make_unique<Impl>(impl_->options);
   return out;

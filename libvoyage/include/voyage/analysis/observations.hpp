@@ -118,8 +118,8 @@ struct Observations {
   std::vector<RateObs> rates;
   std::vector<RudderObs> rudders;
   std::vector<SpeedObs> speeds;
-  std::vector<AisPosition> ais;       // VDM and VDO position reports (those not spilled, the latest)
-  AisSpill ais_spill;                 // the earlier reports, when ais_memory_mb was reached (else empty)
+  std::vector<AisPosition> ais;       // VDM and VDO position reports (empty when they were spilled)
+  AisSpill ais_spill;                 // all of them instead, when ais_memory_mb was reached (else empty)
   std::map<std::uint32_t, AisStatic> statics;  // merged per MMSI (type 24 A and B, 5, 19)
   std::optional<std::uint32_t> vdo_mmsi;       // the own ship's MMSI (the VDO sender), if any
   ObservationCounts counts;
@@ -152,7 +152,7 @@ class ObservationCollector : public RecordSink {
   // the array (a hint: more are taken, fewer waste only untouched address space; never more than
   // ais_memory_mb holds).
   void reserve_ais(std::size_t n);
-  Observations take();  // what was collected; the collector is empty afterwards
+  Observations take();  // what was collected (spilled whole once the budget was reached); the collector is empty afterwards
 
   void begin_record(const RecordHeader& header) override;
   void end_record() override;
