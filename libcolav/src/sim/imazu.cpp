@@ -378,16 +378,21 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         turning = false;
         converging_side = 0.0;
       }
-      // Re-plan further to starboard when the turn's lag eats into a pass.
+      // Re-plan further to starboard when the turn's lag eats into a pass (on a converging step:
+      // along its dogleg, which does not run on across the route).
       bool short_pass = false;
-      for (std::size_t i = 0; i < nt; ++i)
-        short_pass = short_pass || conflicts(approach_on(p, course_cmd, speed, now[i]), o.replan_fraction * d, o.tcpa_trigger_s);
+      if (converging_side != 0.0) predict_dogleg(dogleg, p, L, course_cmd, speed, o.tcpa_trigger_s);
+      for (std::size_t i = 0; !short_pass && i < nt; ++i)
+        short_pass = converging_side != 0.0
+                         ? conflicts_on_path(dogleg, now[i], o.replan_fraction * d, o.tcpa_trigger_s).has_value()
+                         : conflicts(approach_on(p, course_cmd, speed, now[i]), o.replan_fraction * d, o.tcpa_trigger_s);
       if (short_pass && t - t_plan >= o.replan_interval_s) {
         const Plan pl = plan_from(course_cmd);
         if (pl.alpha_rad > 0.0) {
           course_cmd += pl.alpha_rad;
           turning = true;
-          converging_side = 0.0;
+          // Still converging after the turn to starboard: still captured on the route.
+          if (guidance::ssa(course_cmd - L.course) * converging_side >= 0.0) converging_side = 0.0;
         }
       }
       // Resume: the way back passes everybody at >= D (and, with resume = past_cpa, the targets
@@ -454,7 +459,7 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
         for (double j = j_first; dir * (from - j * step) >= (j == 0.0 ? kMinParallelChange_rad : step - 1e-9); j += dir) {
           const double c = L.course + j * step;
           // Converging: the dogleg to the route and along it, where the ship is captured.
-          const bool converges = j * pe.cross_track < 0.0 && std::abs(pe.cross_track) > kOnRoute_m;
+          const bool converges = o.converging_steps && j * pe.cross_track < 0.0 && std::abs(pe.cross_track) > kOnRoute_m;
           bool clear = true;
           if (converges) {
             clear = dogleg_clear(c);
