@@ -91,7 +91,7 @@ CLI::App* add_analyse_command(CLI::App& app, AnalyseFlags& f) {
   a->add_option("--ais-memory-mb", f.ais_memory_mb,
                 "AIS position reports held in memory while the logs are read; the rest wait in temporary files\n"
                 "under $TMPDIR (else /tmp), read back a 64th at a time, so memory does not grow with the log [MB];\n"
-                "0 = all in memory")
+                "the map text of the targets waits there too. 0 = everything in memory, no temporary file")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   return a;
@@ -134,7 +134,7 @@ int analyse(const AnalyseFlags& f) {
   // then dropped to its counts, one with encounters is cut to them (the replays, encounters.geojson)
   // and to what track.png draws: memory holds the full 1 s track of the own ship only.
   std::optional<va::EncounterFinder> finder;
-  va::TrackFeatureSpool map_spool;
+  va::TrackFeatureSpool map_spool(f.ais_memory_mb == 0.0);  // 0: nothing in temporary files
   const auto set_aside = [&](const va::LocalFrame& frame, va::Track& target) {
     va::thin_track(target);
     map_spool.put(target.mmsi, va::track_features_geojson(frame, target));
@@ -163,6 +163,7 @@ int analyse(const AnalyseFlags& f) {
     }
   }();
   std::vector<va::AisPosition>().swap(obs.ais);  // in the tracks now; the outputs need only its count
+  obs.ais_spill = {};                             // and its files go now
 
   va::AnalysisRun run;
   run.logs = f.sqlite.empty() ? f.logs : std::vector<std::string>{"sqlite:" + f.sqlite};

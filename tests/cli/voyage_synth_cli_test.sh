@@ -146,6 +146,9 @@ TMPDIR="$PWD/no-such-dir" run 4 analyse many.nmea --own-length-m 161 --config wi
   --ais-memory-mb 0.002
 check "memory: a temporary directory that cannot be written: exit 4 naming it" grep -q "no-such-dir.*No such file" err.txt
 check "memory: ... and no output directory" [ ! -e t5 ]
+TMPDIR="$PWD/no-such-dir" run 0 analyse many.nmea --own-length-m 161 --config wide.yaml --out t7 --no-plots --quiet \
+  --ais-memory-mb 0
+check "memory: --ais-memory-mb 0 needs no temporary directory, and writes the same files" diff -r t1 t7
 run 105 analyse many.nmea --out t6 --ais-memory-mb -1
 
 # Faults: every corrupted line is rejected by the decoder, nothing else is; the seed fixes the log.

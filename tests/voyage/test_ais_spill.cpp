@@ -206,3 +206,61 @@ TEST_CASE("trim_track: a met target keeps its encounters' ticks and draws as bef
   CHECK(inside >= 61 + 31 - 10);  // the first segment may start after t0 + 20 (its first report)
   CHECK(b.counts.samples == a.counts.samples);  // the counts tell what the track was
 }
+
+TEST_CASE("AisSpill: a bucket fuller than its write buffer comes back whole and in order", "[spill]") {
+  // 1500 reports of one MMSI in one spill: the per-bucket buffer (512) is written out twice
+  // before the rest; then a second spill appends after them.
+  std::vector<va::AisPosition> in(1500);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    in[i].mmsi = 219000123;
+    in[i].line = i;
+  }
+  std::vector<va::AisPosition> more(in.begin(), in.begin() + 700);
+  for (std::size_t i = 0; i < more.size(); ++i) more[i].line = 10000 + i;
+  va::AisSpill spill;
+  std::vector<va::AisPosition> a = in, b = more;
+  spill.spill(a);
+  spill.spill(b);
+  CHECK(a.empty());
+  const std::size_t bucket = va::AisSpill::bucket_of(219000123);
+  CHECK(spill.bucket_size(bucket) == 2200);
+  const std::vector<va::AisPosition> back = spill.read(bucket);
+  REQUIRE(back.size() == 2200);
+  bool in_order = true;
+  for (std::size_t i = 0; i < back.size(); ++i)
+    in_order = in_order && back[i].line == (i < 1500 ? i : 10000 + (i - 1500));
+  CHECK(in_order);
+}
+
+TEST_CASE("trim_track: the encounters' outputs are the same from trimmed targets", "[spill][trim]") {
+  const va::LocalFrame f(58.0, 11.0);
+  const va::Observations obs = fleet_log(f);
+  va::EncounterOptions eo;
+  eo.max_range_m = 1500.0;  // runs that start and end inside the log, so trimming cuts
+  eo.own_length_m = 100.0;
+  const va::Tracks full = va::build_tracks(obs, std::nullopt, va::TrackOptions{});
+  const va::EncounterResult r = va::find_encounters(full, eo, 1.0);
+  REQUIRE(r.encounters.size() >= 3);
+  // As voyage analyse does: each target's encounters found once it is built, then cut to them.
+  va::EncounterFinder finder(full.own, eo, 1.0);
+  va::Tracks cut = full;
+  std::size_t cut_samples = 0, full_samples = 0;
+  for (va::Track& tr : cut.targets) {
+    std::vector<std::pair<double, double>> spans;
+    for (const va::TrackSegment& s : tr.segments) full_samples += s.samples.size();
+    if (finder.add(tr, &spans) == 0) continue;
+    va::trim_track(tr, spans, 5);
+    for (const va::TrackSegment& s : tr.segments) cut_samples += s.samples.size();
+  }
+  const va::EncounterResult rc = std::move(finder).finish();
+  CHECK(cut_samples > 0);
+  CHECK(cut_samples < full_samples);
+  REQUIRE(rc.encounters.size() == r.encounters.size());
+  CHECK(va::encounters_geojson(cut, rc) == va::encounters_geojson(full, r));
+  CHECK(va::encounters_csv(rc) == va::encounters_csv(r));
+  CHECK(va::tracks_plot_data(cut, rc, 5).targets == va::tracks_plot_data(full, r, 5).targets);
+  for (std::size_t i = 0; i < r.encounters.size(); ++i) {
+    INFO("encounter " << i + 1);
+    CHECK(va::encounter_replay_html(cut, rc, i) == va::encounter_replay_html(full, r, i));
+  }
+}

@@ -7,9 +7,13 @@
 
 namespace voyage::analysis {
 
+// Reports gathered per bucket before a write: large sequential writes, each report read once.
+constexpr std::size_t kBuffered = 512;
+
 struct AisSpill::Files {
   std::array<detail::TempFile, kBuckets> file;
   std::array<std::uint64_t, kBuckets> count{};
+  std::vector<AisPosition> buffer = std::vector<AisPosition>(kBuckets * kBuffered);  // 2 MB, made once
 
   void append(std::size_t b, const AisPosition* p, std::size_t n) {
     file[b].append(p, n * sizeof(AisPosition));
@@ -33,10 +37,8 @@ std::uint64_t AisSpill::bucket_size(std::size_t bucket) const {
 void AisSpill::spill(std::vector<AisPosition>& reports) {
   if (reports.empty()) return;
   if (!files_) files_ = std::make_shared<Files>();
-  // One pass through the reports into small per-bucket buffers (2 MB in all), each written out
-  // when full: large sequential writes, and the reports are read once.
-  constexpr std::size_t kBuffered = 512;
-  std::vector<AisPosition> buffer(kBuckets * kBuffered);
+  // One pass through the reports into the per-bucket buffers, each written out when full.
+  std::vector<AisPosition>& buffer = files_->buffer;
   std::array<std::size_t, kBuckets> used{};
   for (const AisPosition& p : reports) {
     const std::size_t b = bucket_of(p.mmsi);

@@ -28,19 +28,24 @@ TempFile::~TempFile() {
 }
 
 void TempFile::append(const void* bytes, std::size_t n) {
+  if (n == 0) return;  // no file for nothing
   if (fd_ < 0) {
     std::string name = directory() + "/voyage-XXXXXX";
-    fd_ = ::mkstemp(name.data());
+    fd_ = ::mkostemp(name.data(), O_CLOEXEC);  // not inherited by gnuplot
     if (fd_ < 0) fail("cannot create", errno);
     ::unlink(name.c_str());  // gone from the directory now, and from the disk when closed
   }
+  // At the file's logical end (pwrite): a failed append leaves size_ and the offsets of what is
+  // already in the file as they were.
   const char* p = static_cast<const char*>(bytes);
   std::size_t left = n;
+  auto at = static_cast<off_t>(size_);
   while (left > 0) {
-    const ssize_t w = ::write(fd_, p, left);
+    const ssize_t w = ::pwrite(fd_, p, left, at);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) fail("cannot write", w < 0 ? errno : ENOSPC);
     p += w;
+    at += w;
     left -= static_cast<std::size_t>(w);
   }
   size_ += n;

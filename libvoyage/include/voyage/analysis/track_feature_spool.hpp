@@ -20,7 +20,9 @@ class TempFile;
 
 class TrackFeatureSpool {
  public:
-  TrackFeatureSpool();
+  // in_memory: keep the text in memory instead (no temporary file; voyage analyse
+  // --ais-memory-mb 0, for a machine without a writable temporary directory).
+  explicit TrackFeatureSpool(bool in_memory = false);
   ~TrackFeatureSpool();
   TrackFeatureSpool(const TrackFeatureSpool&) = delete;
   TrackFeatureSpool& operator=(const TrackFeatureSpool&) = delete;
@@ -38,7 +40,8 @@ class TrackFeatureSpool {
     std::uint64_t offset = 0, size = 0;
   };
   mutable std::mutex mutex_;
-  std::unique_ptr<detail::TempFile> file_;
+  std::unique_ptr<detail::TempFile> file_;  // null when in memory
+  std::string memory_;
   std::map<std::uint32_t, Span> spans_;
 };
 
