@@ -128,7 +128,7 @@ int analyse(const AnalyseFlags& f) {
     for_each_line(l, [&](std::string_view line) { decoder.feed(line); });  // not held whole: a day is 245 MB
     decoder.finish();
   }
-  va::Observations obs = f.sqlite.empty() ? collector.take() : load_store(f.sqlite);
+  va::Observations obs = f.sqlite.empty() ? collector.take() : load_store(f.sqlite, f.ais_memory_mb);
   // Encounters are found target by target as the tracks are built. A target's map features
   // (tracks.geojson) are written into a temporary file at once; a target without an encounter is
   // then dropped to its counts, one with encounters is cut to them (the replays, encounters.geojson)

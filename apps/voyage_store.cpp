@@ -38,10 +38,10 @@ std::string store_log(const std::string& sqlite_path, const std::string& name, s
   }
 }
 
-va::Observations load_store(const std::string& sqlite_path) {
+va::Observations load_store(const std::string& sqlite_path, double ais_memory_mb) {
   try {
     const vst::ObservationStore store(sqlite_path, vst::OpenMode::read_only);
-    return store.read_observations();
+    return store.read_observations_spilling(ais_memory_mb);
   } catch (const vst::StoreError& e) {
     throw InputError(std::string("--sqlite: ") + e.what());
   }

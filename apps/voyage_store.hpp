@@ -17,6 +17,6 @@ std::string store_log(const std::string& sqlite_path, const std::string& name, s
                       const voyage::DecoderOptions& options);
 
 // Every log's observations in the store, merged. InputError when it is missing or not ours.
-voyage::analysis::Observations load_store(const std::string& sqlite_path);
+voyage::analysis::Observations load_store(const std::string& sqlite_path, double ais_memory_mb = 0.0);
 
 }  // namespace guidance::apps

@@ -59,6 +59,8 @@ check "the same log again is not stored twice" grep -q "not stored again" err.tx
 run 0 analyse --sqlite v.db --out s --no-plots --no-replay --quiet
 check "analyse --sqlite gives the encounters the log gives" cmp -s a/encounters.csv s/encounters.csv
 check "analyse --sqlite names its source" pyc s/statistics.json "d['logs'] == ['sqlite:v.db']"
+run 0 analyse --sqlite v.db --out s-spill --no-plots --no-replay --quiet --ais-memory-mb 0.002
+check "analyse --sqlite with the AIS reports read row by row and spilled: the same files" diff -r s s-spill
 run 3 analyse --sqlite "$hk" --out s2 --no-plots
 check "a text file is not taken for a database" grep -q "sqlite" err.txt
 run 105 analyse --out s3 --no-plots

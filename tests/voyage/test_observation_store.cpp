@@ -573,3 +573,39 @@ TEST_CASE("store: the Hakefjord log decoded, stored and read back gives the same
   CHECK_FALSE(store.add_file("copy.txt", bytes, obs, tee.rejects).written);
   CHECK(store.files().size() == 1);
 }
+
+TEST_CASE("store: AIS reports read row by row and spilled come in the same order as merged in memory", "[voyage][store][spill]") {
+  // Two files whose reports interleave in time, with ties and a step back in file 1; 15 MMSIs.
+  va::Observations f1, f2;
+  for (int k = 0; k < 300; ++k) {
+    const double t = 1000.0 + k - (k % 50 == 7 ? 3.0 : 0.0);
+    f1.ais.push_back({t, static_cast<std::uint32_t>(219000000 + k % 15), 1, false, 57.0, 11.0, 1.0, 0.5, va::kNaN,
+                      static_cast<std::uint64_t>(k)});
+    f2.ais.push_back({1000.5 + k - (k % 3 == 0 ? 0.5 : 0.0), static_cast<std::uint32_t>(219000000 + (k * 7) % 15), 18,
+                      false, 57.1, 11.1, 2.0, 1.0, va::kNaN, static_cast<std::uint64_t>(100000 + k)});
+  }
+  TempDir dir;
+  va::Observations whole, spilled;
+  {
+    vs::ObservationStore store(dir.file("s.sqlite"));
+    REQUIRE(store.add_file("one.log", "one", f1, {}).written);
+    REQUIRE(store.add_file("two.log", "two", f2, {}).written);
+    whole = store.read_observations();
+    spilled = store.read_observations_spilling(0.002);  // 31 reports held: spilled many times
+  }
+  REQUIRE(whole.ais.size() == 600);
+  CHECK(whole.ais_spill.empty());
+  CHECK(spilled.ais.empty());  // all in the files once anything spilled
+  CHECK(spilled.ais_spill.size() == 600);
+  CHECK(spilled.counts.ais_positions == 600);
+  CHECK(whole.counts.ais_positions == 600);
+  // Per bucket (so per MMSI), the same reports in the same order as the in-memory merge.
+  for (std::size_t b = 0; b < va::AisSpill::kBuckets; ++b) {
+    std::vector<std::uint64_t> a, c;
+    for (const auto& r : va::ais_bucket(whole, b)) a.push_back(r.line);
+    for (const auto& r : va::ais_bucket(spilled, b)) c.push_back(r.line);
+    INFO("bucket " << b);
+    CHECK(a == c);
+  }
+  CHECK(spilled.fixes.size() == whole.fixes.size());
+}

@@ -1,6 +1,8 @@
 #include "voyage/analysis/ais_spill.hpp"
 
+#include <algorithm>
 #include <array>
+#include <limits>
 
 #include "temp_file.hpp"
 #include "voyage/analysis/observations.hpp"
@@ -22,6 +24,17 @@ struct AisSpill::Files {
 };
 
 AisSpill::AisSpill() = default;
+
+std::size_t AisSpill::reports_in(double mb) {
+  if (!(mb > 0.0)) return std::numeric_limits<std::size_t>::max();
+  return std::max<std::size_t>(1, static_cast<std::size_t>(mb * 1e6 / sizeof(AisPosition)));
+}
+
+void AisSpill::spill_rest(std::vector<AisPosition>& reports) {
+  if (empty()) return;
+  spill(reports);
+  std::vector<AisPosition>().swap(reports);
+}
 
 std::uint64_t AisSpill::size() const {
   std::uint64_t n = 0;

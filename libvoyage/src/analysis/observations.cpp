@@ -313,18 +313,12 @@ std::optional<UtcSeconds> parse_iso_utc(std::string_view text) {
 // The collector
 
 struct ObservationCollector::Impl {
-  explicit Impl(ObservationOptions o) : options(o), clock(o.max_backward_s), spill_at(spill_count(o)) {}
-
-  // Reports held in memory before they are spilled (ais_memory_mb; never when 0).
-  static std::size_t spill_count(const ObservationOptions& o) {
-    if (!(o.ais_memory_mb > 0.0)) return std::numeric_limits<std::size_t>::max();
-    return std::max<std::size_t>(1, static_cast<std::size_t>(o.ais_memory_mb * 1e6 / sizeof(AisPosition)));
-  }
+  explicit Impl(ObservationOptions o) : options(o), clock(o.max_backward_s), spill_at(AisSpill::reports_in(o.ais_memory_mb)) {}
 
   ObservationOptions options;
   Observations out;
   StreamClock clock;
-  std::size_t spill_at;
+  std::size_t spill_at;  // AIS reports held in memory before they are spilled (ais_memory_mb)
 
   // The record being read (copied from the header: its views are not kept by the decoder).
   bool open = false;
@@ -588,12 +582,7 @@ void ObservationCollector::reserve_ais(std::size_t n) { impl_->out.ais.reserve(s
 
 Observations ObservationCollector::take() {
   Observations out = std::move(impl_->out);
-  // Once anything went to the spill, the rest goes too, and the budget's memory is given back:
-  // the tracks are built a bucket at a time from the files alone.
-  if (!out.ais_spill.empty()) {
-    out.ais_spill.spill(out.ais);
-    std::vector<AisPosition>().swap(out.ais);
-  }
+  out.ais_spill.spill_rest(out.ais);  // the budget's memory given back once anything spilled
   out.counts.ais_positions = out.ais.size() + out.ais_spill.size();
   impl_ = std::make_unique<Impl>(impl_->options);
   return out;

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <queue>
 #include <utility>
@@ -471,7 +472,18 @@ std::vector<T> select_all(const Connection& c, const char* sql, std::int64_t fil
   return out;
 }
 
-va::Observations select_observations(const Connection& c, const FileRow& f) {
+constexpr const char* kSelectAis =
+    "SELECT t_utc_s, mmsi, message_type, own_ship, lat_deg, lon_deg, sog_mps, cog_rad, heading_rad, line "
+    "FROM ais_positions WHERE file_id = ? ORDER BY seq";
+
+va::AisPosition ais_row(Stmt& s) {
+  return va::AisPosition{.t = s.real(0), .mmsi = s.mmsi(1), .type = static_cast<std::int16_t>(s.small_int(2)),
+                         .own_ship = s.integer(3) != 0, .lat_deg = s.real(4), .lon_deg = s.real(5),
+                         .sog_mps = s.real(6), .cog_rad = s.real(7), .heading_rad = s.real(8), .line = s.unsigned_int(9)};
+}
+
+// `with_ais` false: everything but the AIS position reports (read_observations streams those).
+va::Observations select_observations(const Connection& c, const FileRow& f, bool with_ais = true) {
   va::Observations o;
   const std::int64_t id = f.id;
   o.fixes = select_all<va::OwnFix>(
@@ -489,14 +501,7 @@ va::Observations select_observations(const Connection& c, const FileRow& f) {
                                         [](Stmt& s) { return va::RudderObs{.t = s.real(0), .rudder_rad = s.real(1)}; });
   o.speeds = select_all<va::SpeedObs>(c, "SELECT t_utc_s, stw_mps FROM speeds WHERE file_id = ? ORDER BY seq", id,
                                       [](Stmt& s) { return va::SpeedObs{.t = s.real(0), .stw_mps = s.real(1)}; });
-  o.ais = select_all<va::AisPosition>(
-      c, "SELECT t_utc_s, mmsi, message_type, own_ship, lat_deg, lon_deg, sog_mps, cog_rad, heading_rad, line "
-         "FROM ais_positions WHERE file_id = ? ORDER BY seq", id, [](Stmt& s) {
-        return va::AisPosition{.t = s.real(0), .mmsi = s.mmsi(1),
-                               .type = static_cast<std::int16_t>(s.small_int(2)), .own_ship = s.integer(3) != 0,
-                               .lat_deg = s.real(4), .lon_deg = s.real(5), .sog_mps = s.real(6), .cog_rad = s.real(7),
-                               .heading_rad = s.real(8), .line = s.unsigned_int(9)};
-      });
+  if (with_ais) o.ais = select_all<va::AisPosition>(c, kSelectAis, id, ais_row);
   const auto statics = select_all<va::AisStatic>(
       c, "SELECT mmsi, length_m, beam_m, ship_type, name FROM ais_statics WHERE file_id = ? ORDER BY mmsi", id,
       [](Stmt& s) {
@@ -684,13 +689,45 @@ va::Observations ObservationStore::read_observations(std::int64_t file_id) const
   throw StoreError(impl_->c.path, "no file with id " + std::to_string(file_id));
 }
 
-va::Observations ObservationStore::read_observations() const {
+va::Observations ObservationStore::read_observations_spilling(double ais_memory_mb) const {
   std::vector<FileRow> rows = files();
   std::sort(rows.begin(), rows.end(), voyage_order);
   std::vector<va::Observations> per_file;
   per_file.reserve(rows.size());
-  for (const FileRow& f : rows) per_file.push_back(select_observations(impl_->c, f));
-  return merge_files(per_file);
+  const bool stream = ais_memory_mb > 0.0;
+  for (const FileRow& f : rows) per_file.push_back(select_observations(impl_->c, f, !stream));
+  va::Observations out = merge_files(per_file);
+  if (!stream) return out;
+  // The AIS reports: the same k-way merge by time as merge_in_time, row by row from one cursor per
+  // file, held up to the budget and spilled beyond it as the collector does.
+  const std::size_t spill_at = va::AisSpill::reports_in(ais_memory_mb);
+  std::vector<std::unique_ptr<Stmt>> cursors;
+  std::vector<va::AisPosition> head(rows.size());
+  using Head = std::pair<double, std::size_t>;  // (time of the file's next report, file)
+  std::priority_queue<Head, std::vector<Head>, std::greater<>> heads;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    cursors.push_back(std::make_unique<Stmt>(impl_->c, kSelectAis));
+    cursors[i]->integer(1, rows[i].id);
+    if (cursors[i]->step()) {
+      head[i] = ais_row(*cursors[i]);
+      heads.emplace(head[i].t, i);
+    }
+  }
+  std::uint64_t n = 0;
+  while (!heads.empty()) {
+    const std::size_t i = heads.top().second;
+    heads.pop();
+    out.ais.push_back(head[i]);
+    ++n;
+    if (out.ais.size() >= spill_at) out.ais_spill.spill(out.ais);
+    if (cursors[i]->step()) {
+      head[i] = ais_row(*cursors[i]);
+      heads.emplace(head[i].t, i);
+    }
+  }
+  out.ais_spill.spill_rest(out.ais);
+  out.counts.ais_positions = n;
+  return out;
 }
 
 std::vector<StoredReject> ObservationStore::rejects(std::int64_t file_id) const {

@@ -32,6 +32,9 @@ class AisSpill {
   // fleet's often are, spread over all buckets).
   static std::size_t bucket_of(std::uint32_t mmsi) { return static_cast<std::uint32_t>(mmsi * 2654435761u) >> 26; }
 
+  // How many reports `mb` megabytes hold (at least 1); no limit for mb <= 0 (keep all in memory).
+  static std::size_t reports_in(double mb);
+
   AisSpill();
   std::uint64_t size() const;                      // reports in the files
   bool empty() const { return size() == 0; }
@@ -40,6 +43,9 @@ class AisSpill {
   // kept for the next ones). Throws SpillError naming the directory and the system's
   // reason when a file cannot be made or written (a full disk).
   void spill(std::vector<AisPosition>& reports);
+  // After the last report: once anything was spilled, the rest go too and `reports` gives its
+  // memory back (the tracks are then built from the files alone); else nothing happens.
+  void spill_rest(std::vector<AisPosition>& reports);
   // The bucket's reports in the order they were spilled. Throws SpillError on a read error.
   std::vector<AisPosition> read(std::size_t bucket) const;
 

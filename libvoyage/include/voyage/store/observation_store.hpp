@@ -232,7 +232,11 @@ class ObservationStore {
   // merged per MMSI in file order as the collector merges reports (a later file's name, ship type,
   // length and beam replace earlier ones when given); vdo_mmsi is the first file's that has one;
   // counts are summed (unused per formatter).
-  analysis::Observations read_observations() const;
+  analysis::Observations read_observations() const { return read_observations_spilling(0.0); }
+  // The same, with the AIS position reports read row by row, held up to ais_memory_mb and spilled
+  // beyond it (Observations::ais_spill, as the collector's ObservationOptions::ais_memory_mb), in
+  // the same order; ais_memory_mb <= 0: all in memory.
+  analysis::Observations read_observations_spilling(double ais_memory_mb) const;
   // One file's observations exactly as stored; throws StoreError for an unknown id.
   analysis::Observations read_observations(std::int64_t file_id) const;
   std::vector<FileRow> files() const;                             // by id
