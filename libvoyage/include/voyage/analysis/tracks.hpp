@@ -136,14 +136,15 @@ struct Tracks {
 };
 
 // Called with each target's track as soon as it is built, before it is stored, with the local
-// frame and the own track already complete: a caller may find its encounters there and thin it. Targets are built on
-// several threads: the hook is called once per target, for different targets at the same time
-// and in no set order, so it must be thread-safe.
+// frame and the own track already complete: a caller may find its encounters there and thin or
+// trim it. Targets are built on several threads: the hook is called once per target, for
+// different targets at the same time and in no set order, so it must be thread-safe.
 using TargetHook = std::function<void(const LocalFrame& frame, const Track& own, Track& target)>;
 
-// The own ship (MMSI `own_mmsi`, else the VDO sender) and every other MMSI's track. Targets are
-// built on `threads` OpenMP threads (0 = OpenMP's default); the result (tracks by ascending MMSI,
-// notes) is the same for any number.
+// The own ship (MMSI `own_mmsi`, else the VDO sender) and every other MMSI's track. When the
+// reports were spilled (obs.ais_spill), the targets are built one bucket at a time, from the
+// files. Targets are built on `threads` OpenMP threads (0 = OpenMP's default); the result
+// (tracks by ascending MMSI, notes) is the same for any number.
 Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mmsi, const TrackOptions& options,
                     const TargetHook& on_target = {}, int threads = 0);
 
