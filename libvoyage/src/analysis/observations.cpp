@@ -583,6 +583,13 @@ void ObservationCollector::reserve_ais(std::size_t n) { impl_->out.ais.reserve(s
 Observations ObservationCollector::take() {
   Observations out = std::move(impl_->out);
   out.ais_spill.spill_rest(out.ais);  // the budget's memory given back once anything spilled
+  // The own ship's vectors grew by doubling (a day at 1 Hz: up to half of them unused room); they
+  // are held until the end, so they are cut to size, one at a time.
+  out.fixes.shrink_to_fit();
+  out.headings.shrink_to_fit();
+  out.rates.shrink_to_fit();
+  out.rudders.shrink_to_fit();
+  out.speeds.shrink_to_fit();
   out.counts.ais_positions = out.ais.size() + out.ais_spill.size();
   impl_ = std::make_unique<Impl>(impl_->options);
   return out;

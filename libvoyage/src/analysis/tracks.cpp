@@ -566,8 +566,9 @@ Tracks build_tracks(const Observations& obs, std::optional<std::uint32_t> own_mm
                     const TargetHook& on_target, int threads) {
   check_options(options);
   Tracks out;
-  const OwnSource own = choose_own(obs, own_mmsi, options, out.notes);
+  OwnSource own = choose_own(obs, own_mmsi, options, out.notes);
   build_own(out, obs, own, options);
+  std::vector<RawPoint>().swap(own.points);  // on the clock now: not held while the targets are built
   if (out.frame) build_targets(out, obs, own.mmsi, options, on_target, threads);
   return out;
 }
