@@ -135,11 +135,6 @@ int analyse(const AnalyseFlags& f) {
   // and to what track.png draws: memory holds the full 1 s track of the own ship only.
   std::optional<va::EncounterFinder> finder;
   va::TrackFeatureSpool map_spool(f.ais_memory_mb == 0.0);  // 0: nothing in temporary files
-  const auto set_aside = [&](const va::LocalFrame& frame, va::Track& target) {
-    va::thin_track(target);
-    map_spool.put(target.mmsi, va::track_features_geojson(frame, target));
-    std::vector<va::TrackOutline>().swap(target.outline);
-  };
   const auto config_error = [&](const std::invalid_argument& e) {
     return ConfigError("analysis", "", e.what(), f.config.empty() ? "defaults" : f.config);
   };
@@ -150,12 +145,14 @@ int analyse(const AnalyseFlags& f) {
       return va::build_tracks(
           obs, f.own_mmsi, to,
           [&](const va::LocalFrame& frame, const va::Track& own, va::Track& target) {
-            if (own.segments.empty()) return set_aside(frame, target);  // no encounter is possible
-            std::call_once(made, [&] { finder.emplace(own, eo, to.step_s); });
-            std::vector<std::pair<double, double>> spans;
-            if (finder->add(target, &spans) == 0) return set_aside(frame, target);
             map_spool.put(target.mmsi, va::track_features_geojson(frame, target));
-            va::trim_track(target, spans, kTrackPlotEvery);
+            std::vector<std::pair<double, double>> spans;  // its encounters'; none without an own track
+            if (!own.segments.empty()) {
+              std::call_once(made, [&] { finder.emplace(own, eo, to.step_s); });
+              finder->add(target, &spans);
+            }
+            if (spans.empty()) std::vector<va::TrackSegment>().swap(target.segments);  // met nobody: its counts
+            else va::trim_track(target, spans, kTrackPlotEvery);
           },
           f.threads);
     } catch (const std::invalid_argument& e) {

@@ -14,6 +14,16 @@ tool="colav imazu"
 # shellcheck source=cli_lib.sh
 source "$here/cli_lib.sh"
 # csvc FILE EXPR: asserts EXPR with rows = the CSV's rows as dicts.
+# imazu_case OUT CASE [YAML]: one case, no pictures, into OUT; with YAML, the body of an imazu: block.
+imazu_case() {
+  local out="$1" case="$2"
+  if [ $# -ge 3 ]; then
+    printf 'imazu:\n%b' "$3" > "$out.yaml"
+    run 0 imazu --case "$case" --config "$out.yaml" --no-plots --no-replay --out "$out"
+  else
+    run 0 imazu --case "$case" --no-plots --no-replay --out "$out"
+  fi
+}
 csvc() { python3 -c "import csv, sys; rows = list(csv.DictReader(open(sys.argv[1]))); assert $2, rows" "$1"; }
 
 run 0 imazu --help
@@ -97,32 +107,29 @@ check "summary names the config" pyc two/summary.json "d['config'] == 'two.yaml'
 # takes back, tested stretch by stretch); testing the LOS course of the moment as a straight line
 # (the first version, imazu.way_back: los-course without return steps) resumes too early, meets
 # the target again and weaves.
-run 0 imazu --case 4 --no-plots --no-replay --out resume-default
+imazu_case resume-default 4
 check "case 4 passes with the defaults" csvc resume-default/cases.csv "rows[0]['passed'] == '1'"
 check "case 4 resumes once with the defaults" csvc resume-default/cases.csv "rows[0]['resumes'] == '1'"
 check "summary names the resume rule and the way back" pyc resume-default/summary.json \
   "d['imazu']['resume'] == 'clear-return' and d['imazu']['way_back'] == 'los-path' and abs(d['imazu']['return_step_deg'] - 30) < 1e-9"
-printf 'imazu:\n  way_back: los-course\n  return_step_deg: 0\n' > first.yaml
-run 0 imazu --case 4 --config first.yaml --no-plots --no-replay --out resume-first
+imazu_case resume-first 4 '  way_back: los-course\n  return_step_deg: 0\n'
 check "case 4 with the straight-line way back resumes more than once" csvc resume-first/cases.csv \
   "int(rows[0]['resumes']) > 1 and rows[0]['return_steps'] == '0'"
 # The steps back: in case 3 (a slow overtaking) the ship steps back to the route course once it
 # passes the target at D, overtakes and returns; holding the Yang course (return_step_deg: 0) it
 # diverges until the goal.
-run 0 imazu --case 3 --no-plots --no-replay --out steps-default
+imazu_case steps-default 3
 check "case 3 passes with a step back to the route course" csvc steps-default/cases.csv \
   "rows[0]['passed'] == '1' and int(rows[0]['return_steps']) >= 1 and rows[0]['resumes'] == '1'"
-printf 'imazu:\n  return_step_deg: 0\n' > hold.yaml
-run 0 imazu --case 3 --config hold.yaml --no-plots --no-replay --out steps-hold
+imazu_case steps-hold 3 '  return_step_deg: 0\n'
 check "case 3 holding the avoidance course ends far off the route" csvc steps-hold/cases.csv \
   "rows[0]['passed'] == '0' and float(rows[0]['final_cross_track_m']) > 1852"
 # Converging steps: in case 7 (an overtaking at 0.7 of the own speed and a crossing ship) the ship
 # returns at 30 degrees once that passes everyone at D; without them it runs parallel until the
 # LOS way back clears, which comes after the goal. With the goal 12 NM past the meeting point,
 # every case is back on the route.
-run 0 imazu --case 7 --no-plots --no-replay --out conv-default
-printf 'imazu:\n  converging_steps: false\n' > noconv.yaml
-run 0 imazu --case 7 --config noconv.yaml --no-plots --no-replay --out conv-off
+imazu_case conv-default 7
+imazu_case conv-off 7 '  converging_steps: false\n'
 check "case 7: converging steps end nearer the route (< 500 m) than none (> 2 km)" python3 - <<'PY'
 import csv
 a = list(csv.DictReader(open("conv-default/cases.csv")))[0]
@@ -137,8 +144,7 @@ check "goal 12 NM past the meeting point: all 22 pass" csvc goal12/cases.csv \
   "len(rows) == 22 and all(r['passed'] == '1' for r in rows)"
 printf 'imazu:\n  converging_steps: sometimes\n' > badconv.yaml
 check_bad_config "bad converging_steps" imazu.converging_steps bad9 imazu --config badconv.yaml --no-plots
-printf 'imazu:\n  resume: past-cpa\n' > pastcpa.yaml
-run 0 imazu --case 4 --config pastcpa.yaml --no-plots --no-replay --out resume-past
+imazu_case resume-past 4 '  resume: past-cpa\n'
 check "past-cpa resumes later, or never" python3 - <<'PY'
 import csv
 a = list(csv.DictReader(open("resume-default/cases.csv")))[0]["t_resumed_s"]

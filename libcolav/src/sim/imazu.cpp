@@ -380,13 +380,15 @@ ImazuRunResult run_on(const Plant& plant, const guidance::Ship& ship, const Imaz
       }
       // Re-plan further to starboard when the turn's lag eats into a pass (on a converging step:
       // along its dogleg, which does not run on across the route).
+      // Tested only when a re-plan may follow (every replan_interval_s at most).
+      const bool may_replan = t - t_plan >= o.replan_interval_s;
       bool short_pass = false;
-      if (converging_side != 0.0) predict_dogleg(dogleg, p, L, course_cmd, speed, o.tcpa_trigger_s);
-      for (std::size_t i = 0; !short_pass && i < nt; ++i)
+      if (may_replan && converging_side != 0.0) predict_dogleg(dogleg, p, L, course_cmd, speed, o.tcpa_trigger_s);
+      for (std::size_t i = 0; may_replan && !short_pass && i < nt; ++i)
         short_pass = converging_side != 0.0
                          ? conflicts_on_path(dogleg, now[i], o.replan_fraction * d, o.tcpa_trigger_s).has_value()
                          : conflicts(approach_on(p, course_cmd, speed, now[i]), o.replan_fraction * d, o.tcpa_trigger_s);
-      if (short_pass && t - t_plan >= o.replan_interval_s) {
+      if (short_pass) {
         const Plan pl = plan_from(course_cmd);
         if (pl.alpha_rad > 0.0) {
           course_cmd += pl.alpha_rad;

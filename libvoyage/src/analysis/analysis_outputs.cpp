@@ -355,20 +355,19 @@ TracksPlotData tracks_plot_data(const Tracks& t, const EncounterResult& r, std::
   tg << "mmsi,t_s,north_m,east_m\n";
   cpa << "encounter,north_m,east_m\n";
   auto write = [&](std::ostringstream& o, const Track& tr) {
+    const auto row = [&](const auto& x) {
+      o << tr.mmsi << ',' << num(x.t - t0) << ',' << num(x.north_m) << ',' << num(x.east_m) << '\n';
+    };
     // A trimmed target (trim_track) was drawn at these ticks before it was cut to its encounters.
     if (!tr.plot.empty()) {
       for (const TrackOutline& s : tr.plot) {
-        for (const TrackVertex& x : s.vertices)
-          o << tr.mmsi << ',' << num(x.t - t0) << ',' << num(x.north_m) << ',' << num(x.east_m) << '\n';
+        for (const TrackVertex& x : s.vertices) row(x);
         o << '\n';
       }
       return;
     }
     for (const TrackSegment& s : tr.segments) {
-      for (std::size_t k = 0; k < s.samples.size(); k += every) {
-        const TrackSample& x = s.samples[k];
-        o << tr.mmsi << ',' << num(x.t - t0) << ',' << num(x.north_m) << ',' << num(x.east_m) << '\n';
-      }
+      for (std::size_t k = 0; k < s.samples.size(); k += every) row(s.samples[k]);
       o << '\n';  // a blank line: gnuplot does not join segments
     }
   };

@@ -518,24 +518,38 @@ va::Observations select_observations(const Connection& c, const FileRow& f, bool
 // Merging files.
 
 // k-way merge by time: the part whose next element is earliest goes next (equal times: the lower
-// part index), so each part keeps its own order.
+// part index), so each part keeps its own order. next(i, x) reads part i's next element into x
+// (false when it has none left); emit(x) takes the elements in merged order.
+template <class T, class Next, class Emit>
+void merge_by_time(std::size_t parts, Next next, Emit emit) {
+  std::vector<T> head(parts);
+  using Head = std::pair<double, std::size_t>;  // (time of the part's next element, part)
+  std::priority_queue<Head, std::vector<Head>, std::greater<>> heads;
+  for (std::size_t i = 0; i < parts; ++i)
+    if (next(i, head[i])) heads.emplace(head[i].t, i);
+  while (!heads.empty()) {
+    const std::size_t i = heads.top().second;
+    heads.pop();
+    emit(std::move(head[i]));
+    if (next(i, head[i])) heads.emplace(head[i].t, i);
+  }
+}
+
 template <class T>
 std::vector<T> merge_in_time(std::vector<std::vector<T>>& parts) {
   std::size_t total = 0;
   for (const auto& p : parts) total += p.size();
   std::vector<T> out;
   out.reserve(total);
-  using Head = std::pair<double, std::size_t>;  // (time of the part's next element, part)
-  std::priority_queue<Head, std::vector<Head>, std::greater<>> heads;
   std::vector<std::size_t> next(parts.size(), 0);
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    if (!parts[i].empty()) heads.emplace(parts[i].front().t, i);
-  while (!heads.empty()) {
-    const std::size_t i = heads.top().second;
-    heads.pop();
-    out.push_back(std::move(parts[i][next[i]++]));
-    if (next[i] < parts[i].size()) heads.emplace(parts[i][next[i]].t, i);
-  }
+  merge_by_time<T>(
+      parts.size(),
+      [&](std::size_t i, T& x) {
+        if (next[i] == parts[i].size()) return false;
+        x = std::move(parts[i][next[i]++]);
+        return true;
+      },
+      [&](T&& x) { out.push_back(std::move(x)); });
   return out;
 }
 
@@ -698,33 +712,27 @@ va::Observations ObservationStore::read_observations_spilling(double ais_memory_
   for (const FileRow& f : rows) per_file.push_back(select_observations(impl_->c, f, !stream));
   va::Observations out = merge_files(per_file);
   if (!stream) return out;
-  // The AIS reports: the same k-way merge by time as merge_in_time, row by row from one cursor per
-  // file, held up to the budget and spilled beyond it as the collector does.
+  // The AIS reports: the same merge as merge_in_time, row by row from one cursor per file, held up
+  // to the budget and spilled beyond it as the collector does.
   const std::size_t spill_at = va::AisSpill::reports_in(ais_memory_mb);
   std::vector<std::unique_ptr<Stmt>> cursors;
-  std::vector<va::AisPosition> head(rows.size());
-  using Head = std::pair<double, std::size_t>;  // (time of the file's next report, file)
-  std::priority_queue<Head, std::vector<Head>, std::greater<>> heads;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
+  for (const FileRow& f : rows) {
     cursors.push_back(std::make_unique<Stmt>(impl_->c, kSelectAis));
-    cursors[i]->integer(1, rows[i].id);
-    if (cursors[i]->step()) {
-      head[i] = ais_row(*cursors[i]);
-      heads.emplace(head[i].t, i);
-    }
+    cursors.back()->integer(1, f.id);
   }
   std::uint64_t n = 0;
-  while (!heads.empty()) {
-    const std::size_t i = heads.top().second;
-    heads.pop();
-    out.ais.push_back(head[i]);
-    ++n;
-    if (out.ais.size() >= spill_at) out.ais_spill.spill(out.ais);
-    if (cursors[i]->step()) {
-      head[i] = ais_row(*cursors[i]);
-      heads.emplace(head[i].t, i);
-    }
-  }
+  merge_by_time<va::AisPosition>(
+      rows.size(),
+      [&](std::size_t i, va::AisPosition& x) {
+        if (!cursors[i]->step()) return false;
+        x = ais_row(*cursors[i]);
+        return true;
+      },
+      [&](va::AisPosition&& x) {
+        out.ais.push_back(x);
+        ++n;
+        if (out.ais.size() >= spill_at) out.ais_spill.spill(out.ais);
+      });
   out.ais_spill.spill_rest(out.ais);
   out.counts.ais_positions = n;
   return out;
